@@ -167,9 +167,12 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
       clip(left, left_centre, right_centre);
       clip(right, right_centre, left_centre);
       const RiemannSolution star = riemann.solve(left, right);
-      if (kind == FaceKind::slip_interface && star.pressure < 0.0) {
-        // A frictionless interface carries no tension (section 4.3): under tension its two
-        // sides part like free surfaces, each moving with its own velocity at p* = 0.
+      // A frictionless interface carries no tension (section 4.3), and no face carries more
+      // than the larger of its two materials' tension limits: beyond it the two sides part
+      // like free surfaces, each moving with its own velocity at p* = 0 (docs/method.md).
+      const double tension_limit = std::max(left_tension_limit, right_tension_limit);
+      const double parting_pressure = kind == FaceKind::slip_interface ? 0.0 : tension_limit;
+      if (star.pressure < parting_pressure) {
         face_velocity_[f] = left.normal_velocity;
         face_velocity_right_[f] = right.normal_velocity;
         face_pressure_[f] = face_pressure_right_[f] = 0.0;
@@ -178,9 +181,7 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
       }
       face_parted_[f] = 0;
       face_velocity_[f] = face_velocity_right_[f] = star.velocity;
-      // One p* for both sides, clamped at the tension limit (NUMERICS section 1).
-      face_pressure_[f] = face_pressure_right_[f] =
-          std::max(std::max(left_tension_limit, right_tension_limit), star.pressure);
+      face_pressure_[f] = face_pressure_right_[f] = star.pressure;
       continue;
     }
     // A free surface: material on one side, void on the other (section 3.5). Neither side

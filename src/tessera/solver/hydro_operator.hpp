@@ -41,6 +41,8 @@ class HydroOperator {
   // (material against void, section 3.5) does the right cell see other values.
   const std::vector<double>& face_velocity() const { return face_velocity_; }
   const std::vector<double>& face_pressure() const { return face_pressure_; }
+  // The same as the face's right cell sees them.
+  const std::vector<double>& face_velocity_right() const { return face_velocity_right_; }
   // 1 where the two sides of the face saw different results: they part.
   const std::vector<std::uint8_t>& face_parted() const { return face_parted_; }
 

@@ -7,6 +7,7 @@
 
 #include "tessera/core/error.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
+#include "tessera/solver/particle_motion.hpp"
 #include "tessera/solver/thermodynamics.hpp"
 #include "tessera/solver/timestep.hpp"
 
@@ -108,6 +109,8 @@ double Simulation::step(double max_dt) {
   try {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces);
     hydro_.apply(dt, mesh_, points_, coupling_, materials_, particles_);
+    face_consistent_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
+                             face_u_, face_v_);
     if (any_strength_) {
       deviatoric_.apply(dt, mesh_, points_, coupling_, materials_, hydro_.face_velocity(),
                         hydro_.face_parted(), particles_);
@@ -141,13 +144,16 @@ double Simulation::step(double max_dt) {
   return dt;
 }
 
-// eq. (45): x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2.
+// eq. (45), x^{n+1} = x^n + dt (w^n + w^{n+1}) / 2, with w the velocity of the particle's cell
+// as its faces move: w^n the face-consistent velocity of the faces' u* (the centroid's),
+// w^{n+1} = w^n + (u^{n+1} - u^n), the cell's own acceleration (docs/method.md, "Particle
+// motion").
 void Simulation::move_particles(double dt) {
   const auto n = static_cast<long>(particles_.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    particles_.x[i] += 0.5 * dt * (old_u_[i] + particles_.u[i]);
-    particles_.y[i] += 0.5 * dt * (old_v_[i] + particles_.v[i]);
+    particles_.x[i] += dt * (face_u_[i] + 0.5 * (particles_.u[i] - old_u_[i]));
+    particles_.y[i] += dt * (face_v_[i] + 0.5 * (particles_.v[i] - old_v_[i]));
   }
 }
 

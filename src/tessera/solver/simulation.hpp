@@ -77,6 +77,7 @@ class Simulation {
   InflowAperture inflow_;
   bool any_strength_ = false;
   std::vector<double> old_u_, old_v_;
+  std::vector<double> face_u_, face_v_;  // face-consistent (centroid) velocity of each cell
   std::vector<double> signal_speed_;  // longitudinal wave speed per particle
   double plastic_work_ = 0.0;
   double time_ = 0.0;

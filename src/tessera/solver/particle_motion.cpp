@@ -1,0 +1,46 @@
+#include "tessera/solver/particle_motion.hpp"
+
+namespace tessera {
+
+void face_consistent_velocity(const Mesh& mesh, const PointPositions& points,
+                              const std::vector<double>& face_velocity_left,
+                              const std::vector<double>& face_velocity_right,
+                              std::vector<double>& velocity_x, std::vector<double>& velocity_y) {
+  const auto n = static_cast<long>(mesh.n_cells);
+  velocity_x.resize(n);
+  velocity_y.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    const int ci = static_cast<int>(c);
+    const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
+    // The centroid of the polygon, relative to the particle (triangles from the particle).
+    const double xp = points.x[c], yp = points.y[c];
+    double twice_area = 0.0, cx = 0.0, cy = 0.0;
+    for (int k = begin; k < end; ++k) {
+      const int f = mesh.cell_faces[k];
+      const int a = mesh.first_vertex(f, ci);
+      const int b = a == mesh.face_vertex_a[f] ? mesh.face_vertex_b[f] : mesh.face_vertex_a[f];
+      const double ax = mesh.vertex_x[a] - xp, ay = mesh.vertex_y[a] - yp;
+      const double bx = mesh.vertex_x[b] - xp, by = mesh.vertex_y[b] - yp;
+      const double cross = ax * by - bx * ay;
+      twice_area += cross;
+      cx += cross * (ax + bx);
+      cy += cross * (ay + by);
+    }
+    cx = xp + cx / (3.0 * twice_area);
+    cy = yp + cy / (3.0 * twice_area);
+    double sx = 0.0, sy = 0.0;
+    for (int k = begin; k < end; ++k) {
+      const int f = mesh.cell_faces[k];
+      const bool is_left = mesh.face_left[f] == ci;
+      const double outward = is_left ? face_velocity_left[f] : -face_velocity_right[f];
+      const double swept = outward * mesh.face_length[f];
+      sx += swept * (mesh.face_mid_x[f] - cx);
+      sy += swept * (mesh.face_mid_y[f] - cy);
+    }
+    velocity_x[c] = sx / (0.5 * twice_area);
+    velocity_y[c] = sy / (0.5 * twice_area);
+  }
+}
+
+}  // namespace tessera

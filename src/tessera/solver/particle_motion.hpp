@@ -1,0 +1,21 @@
+#pragma once
+// How the particles (the mesh generators) move (docs/method.md, "Particle motion").
+#include <vector>
+
+#include "tessera/mesh/geometry.hpp"
+#include "tessera/mesh/mesh.hpp"
+
+namespace tessera {
+
+// The velocity of each cell's centroid x_c implied by the normal velocities of its faces: a
+// face of length S_k moving along its outward normal at w_k sweeps area w_k S_k about its
+// midpoint x_k, so d(V x_c)/dt = sum_k w_k S_k x_k and, with dV/dt = sum_k w_k S_k,
+// dx_c/dt = (1/V) sum_k w_k S_k (x_k - x_c). For any uniform velocity U, w_k = U . n_k gives
+// exactly U (sum_k S_k (x_k - x_c) n_k^T = V I on a closed polygon).
+// face_velocity_left/right: each side's view of the face's normal velocity (left to right).
+void face_consistent_velocity(const Mesh& mesh, const PointPositions& points,
+                              const std::vector<double>& face_velocity_left,
+                              const std::vector<double>& face_velocity_right,
+                              std::vector<double>& velocity_x, std::vector<double>& velocity_y);
+
+}  // namespace tessera
