@@ -100,7 +100,10 @@ TEST(InflowAperture, EachLayerAddsOneRowAndTheCellsTileTheBox) {
     }
     count = p.size();
   }
-  EXPECT_EQ(sim.particles().size() - start, layers * per_layer);
+  // Void piling up against the far wall is removed (solver/void_population.hpp): count it.
+  EXPECT_EQ(static_cast<long>(sim.particles().size() - start) + sim.void_removed() -
+                sim.void_added(),
+            layers * per_layer);
 }
 
 TEST(InflowAperture, InflowingParticlesMoveInAtTheGivenSpeed) {
@@ -112,15 +115,18 @@ TEST(InflowAperture, InflowingParticlesMoveInAtTheGivenSpeed) {
   const double end = 5.5 * kSpacing / speed;
   while (sim.time() < end) sim.step(end - sim.time());
   const Particles& p = sim.particles();
-  ASSERT_GT(p.size(), start);
-  for (std::size_t i = start; i < p.size(); ++i) {
+  // Void piled against the far wall is removed, closing up the arrays; none is added.
+  ASSERT_EQ(sim.void_added(), 0);
+  const std::size_t first_new = start - static_cast<std::size_t>(sim.void_removed());
+  ASSERT_GT(p.size(), first_new);
+  for (std::size_t i = first_new; i < p.size(); ++i) {
     EXPECT_NEAR(p.u[i], speed, 1e-9 * speed) << "particle " << i;
     EXPECT_NEAR(p.v[i], 0.0, 1e-9 * speed) << "particle " << i;
     EXPECT_NEAR(p.density[i], kRho0, 1e-9 * kRho0) << "particle " << i;
   }
   // The first layer entered at t = spacing / speed at half a spacing in: it is now where the
   // inflow speed has carried it.
-  EXPECT_NEAR(p.x[start], 0.5 * kSpacing + speed * (end - kSpacing / speed), 0.1 * kSpacing);
+  EXPECT_NEAR(p.x[first_new], 0.5 * kSpacing + speed * (end - kSpacing / speed), 0.1 * kSpacing);
 }
 
 TEST(InflowAperture, VoidInflowLeavesABlockAtRest) {

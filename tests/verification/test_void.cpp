@@ -105,12 +105,19 @@ TEST(Void, BlockFlyingThroughVoidFeelsNoDrag) {
   EXPECT_NEAR(end.momentum_x, start.momentum_x, 1e-10 * start.momentum_x);
   EXPECT_NEAR(end.momentum_y, 0.0, 1e-10 * start.momentum_x);
   EXPECT_NEAR(end.total_energy, start.total_energy, 1e-10 * start.total_energy);
-  // Its shape: every solid particle has moved by speed x t exactly (a rigid translation).
+  // Its shape: every solid particle has moved by speed x t exactly (a rigid translation). Void
+  // particles come and go; the solid ones keep their order.
   const Particles& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.is_void[i]) continue;
-    EXPECT_NEAR(p.x[i], s.particles.x[i] + speed * sim.time(), 1e-9);
-    EXPECT_NEAR(p.y[i], s.particles.y[i], 1e-9);
+  std::vector<std::size_t> solid_before, solid_after;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (!s.particles.is_void[i]) solid_before.push_back(i);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.is_void[i]) solid_after.push_back(i);
+  ASSERT_EQ(solid_after.size(), solid_before.size());
+  for (std::size_t k = 0; k < solid_after.size(); ++k) {
+    const std::size_t i = solid_after[k], i0 = solid_before[k];
+    EXPECT_NEAR(p.x[i], s.particles.x[i0] + speed * sim.time(), 1e-9);
+    EXPECT_NEAR(p.y[i], s.particles.y[i0], 1e-9);
     EXPECT_NEAR(p.u[i], speed, 1e-9);
   }
   RecordProperty("largest_surface_volume_error", std::to_string(largest_surface_volume_error(sim)));

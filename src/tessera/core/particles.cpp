@@ -8,6 +8,15 @@ void Particles::resize(std::size_t n) {
   is_void.resize(n, 0);
 }
 
+void Particles::move_particle(std::size_t from, std::size_t to) {
+  for (const ParticleArray& field : kParticleArrays) {
+    std::vector<double>& values = this->*field.member;
+    values[to] = values[from];
+  }
+  material[to] = material[from];
+  is_void[to] = is_void[from];
+}
+
 void Particles::add(double px, double py, double pu, double pv, double pmass, double pdensity,
                     double pinternal_energy, int pmaterial, bool pvoid) {
   x.push_back(px);

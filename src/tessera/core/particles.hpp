@@ -32,6 +32,9 @@ struct Particles {
   void add(double px, double py, double pu, double pv, double pmass, double pdensity,
            double pinternal_energy, int pmaterial, bool pvoid);
 
+  // Copies particle `from` over particle `to` (every field), for closing up the arrays.
+  void move_particle(std::size_t from, std::size_t to);
+
   double volume(std::size_t i) const { return mass[i] / density[i]; }
 };
 

@@ -74,6 +74,8 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_attribute(file, "steps", s.steps);
   write_attribute(file, "rebuilds", s.rebuilds);
   write_attribute(file, "steps_since_rebuild", s.steps_since_rebuild);
+  write_attribute(file, "void_removed", s.void_removed);
+  write_attribute(file, "void_added", s.void_added);
 
   create_group(file, "/particles");
   for (const auto& [name, member] : kParticleArrays)
@@ -138,6 +140,8 @@ Checkpoint read_file(hid_t file) {
   s.steps = read_attribute<long>(file, "steps");
   s.rebuilds = read_attribute<long>(file, "rebuilds");
   s.steps_since_rebuild = read_attribute<int>(file, "steps_since_rebuild");
+  s.void_removed = read_attribute<long>(file, "void_removed");
+  s.void_added = read_attribute<long>(file, "void_added");
 
   const std::size_t n = read_vector<double>(file, "/particles/x").size();
   for (const auto& [name, member] : kParticleArrays)

@@ -3,7 +3,8 @@
 // particle, the non-void particle nearest its position at t = 0, and every row records, for
 // one probe at one time, that particle's position and the fields any probe asked for:
 //   time,probe,x,y,<field>,...
-// The field columns are the union of the probes' fields in the order they are first asked
+// Material particles are never removed and keep their order, so a probe keeps its particle
+// when void particles come and go. The field columns are the union of the probes' fields in the order they are first asked
 // for; a probe leaves the fields it did not ask for empty.
 #include <cstddef>
 #include <cstdint>
@@ -47,7 +48,10 @@ class ProbeRecorder {
 
   std::filesystem::path path_;
   std::vector<ProbeSpec> probes_;
-  std::vector<std::size_t> particles_;  // the particle each probe follows
+  // The particle each probe follows, as its rank among the material (non-void) particles:
+  // void particles come and go (solver/void_population.hpp), the material ones keep their order.
+  std::vector<std::size_t> material_rank_;
+  std::vector<std::size_t> index_of_rank_;  // work array
   std::vector<ParticleField> columns_;
   std::vector<std::vector<bool>> records_column_;  // [probe][column]
   std::FILE* file_ = nullptr;

@@ -25,6 +25,7 @@ namespace {
 
 constexpr std::array<std::string_view, 2> kInterfaces = {"welded", "frictionless"};
 constexpr std::array<std::string_view, 2> kReconstructions = {"muscl", "first_order"};
+constexpr std::array<std::string_view, 2> kVoidMotions = {"kinematic", "paper"};
 constexpr std::array<std::string_view, 1> kWalls = {"reflective"};
 // The default run.dt_min as a fraction of run.end_time: a run that would need 10^12 steps has
 // stalled.
@@ -83,8 +84,14 @@ Domain read_domain(TableReader domain) {
 // [void]: control of the volumetric error at free surfaces, eq. (48).
 VoidControl read_void(TableReader table) {
   VoidControl control;
+  control.motion = table.get_string_choice("motion", "kinematic", kVoidMotions) == "paper"
+                       ? VoidMotion::paper
+                       : VoidMotion::kinematic;
   control.gain = table.get_number("volume_error_gain", control.gain, Range::at_least(0));
   control.flow_time = table.require_number("flow_time", Range::greater_than(0));
+  control.remove_fraction =
+      table.get_number("remove_fraction", control.remove_fraction, Range::closed(0, 0.5));
+  control.split_ratio = table.get_number("split_ratio", control.split_ratio, Range::at_least(2));
   table.reject_unknown_keys();
   return control;
 }

@@ -137,13 +137,22 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
     image.normal_velocity = 2.0 * piston - void_side.normal_velocity;
     return image;
   };
+  // The kinematic void has no hydrodynamics: faces between void cells carry nothing.
+  const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
 #pragma omp parallel for schedule(static)
   for (long f = 0; f < n_faces; ++f) {
     const int l = mesh.face_left[f];
+    const bool wall = mesh.is_wall_face(f);
+    if (!void_has_hydro && particles.is_void[l] && (wall || particles.is_void[mesh.face_right[f]])) {
+      face_velocity_[f] = face_velocity_right_[f] = 0.0;
+      face_pressure_[f] = face_pressure_right_[f] = 0.0;
+      face_parted_[f] = 1;
+      continue;
+    }
     RiemannSide left = side(f, l);
     const RiemannSide left_centre = centre(f, l);
     const double left_tension_limit = materials[particles.material[l]].eos->min_pressure();
-    if (mesh.is_wall_face(f)) {
+    if (wall) {
       // The mirror image seen from a wall moving at w along n: u_n -> 2 w - u_n, so u* = w.
       // w = 0 on a reflective wall; an inflow aperture is a piston (section 4.4).
       const double wall_velocity = wall_face_velocity(inflow_, mesh, f);
@@ -191,7 +200,12 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
     const RiemannSide& material_side = void_on_left ? right : left;
     // Criterion (ii): the material sees zero pressure and moves with its own velocity.
     const double material_velocity = material_side.normal_velocity;
-    if (void_on_left) {
+    if (!void_has_hydro) {
+      // The kinematic void moves by itself (solver/void_motion.hpp); only the material side
+      // of the face matters.
+      face_velocity_[f] = face_velocity_right_[f] = material_velocity;
+      face_pressure_[f] = face_pressure_right_[f] = 0.0;
+    } else if (void_on_left) {
       const RiemannSolution star =
           riemann.solve(left, piston_state(left, right, r, +1.0));
       face_velocity_[f] = star.velocity;
@@ -211,9 +225,11 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
 
 void HydroOperator::update_cells(double dt, const Mesh& mesh, Particles& particles) const {
   const auto n = static_cast<long>(mesh.n_cells);
+  const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
   long bad_cell = -1;
 #pragma omp parallel for schedule(static) reduction(max : bad_cell)
   for (long c = 0; c < n; ++c) {
+    if (!void_has_hydro && particles.is_void[c]) continue;
     double volume_rate = 0.0, force_x = 0.0, force_y = 0.0, power = 0.0;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];

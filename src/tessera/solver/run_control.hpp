@@ -9,11 +9,23 @@ namespace tessera {
 
 enum class Reconstruction { first_order, muscl };
 
-// Control of the volumetric error of material cells at free surfaces (section 3.5, eq. 48):
-// the void sees a piston faster by H V_ERR, H = gain x (cell size) / flow_time.
+// How void particles move (section 3.5; docs/method.md, "Void particles").
+enum class VoidMotion {
+  kinematic,  // the void follows the material surfaces and its own neighbours; no void hydro
+  paper,      // the void is a fluid with the hydro operator and the piston of eqs (47)-(48)
+};
+
+// The void: its motion, the control of the volumetric error of material cells at free
+// surfaces (eq. 48: the void moves toward the material faster by H V_ERR, H = gain x (cell
+// size) / flow_time), and how many void particles there are.
 struct VoidControl {
+  VoidMotion motion = VoidMotion::kinematic;
   double gain = 20.0;       // C of eq. (48); the paper used 20 (eq. 49)
   double flow_time = 1.0;   // [s] the problem's characteristic flow time
+  // At each rebuild, a void cell smaller than remove_fraction of its reference area is removed
+  // and one larger than split_ratio times it is split in two (solver/void_population.hpp).
+  double remove_fraction = 0.25;
+  double split_ratio = 4.0;
 };
 
 struct RunControl {

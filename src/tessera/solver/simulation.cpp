@@ -10,8 +10,24 @@
 #include "tessera/solver/particle_motion.hpp"
 #include "tessera/solver/thermodynamics.hpp"
 #include "tessera/solver/timestep.hpp"
+#include "tessera/solver/void_population.hpp"
 
 namespace tessera {
+
+namespace {
+
+// The most a kinematic void particle moves in one step, as a fraction of its cell's size.
+constexpr double kVoidStepFraction = 0.5;
+
+// 2 V / P, the cell's size (half the spacing on square and hexagonal lattices).
+double cell_size(const Mesh& mesh, long c) {
+  double perimeter = 0.0;
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k)
+    perimeter += mesh.face_length[mesh.cell_faces[k]];
+  return 2.0 * mesh.cell_area[c] / perimeter;
+}
+
+}  // namespace
 
 Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles particles,
                        const RunControl& run)
@@ -23,6 +39,10 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
              run.inflow),
       inflow_(run.inflow, domain) {
   for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
+  has_void_ = std::find(particles_.is_void.begin(), particles_.is_void.end(), 1) !=
+                  particles_.is_void.end() ||
+              std::any_of(run.inflow.begin(), run.inflow.end(),
+                          [](const InflowSpec& s) { return s.is_void; });
   inflow_.add_layers(particles_, materials_);
   rebuild_mesh();
   for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -47,13 +67,20 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       last_dt_(state.last_dt),
       steps_(state.steps),
       rebuilds_(state.rebuilds),
-      steps_since_rebuild_(state.steps_since_rebuild) {
+      steps_since_rebuild_(state.steps_since_rebuild),
+      void_removed_(state.void_removed),
+      void_added_(state.void_added) {
   for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
+  has_void_ = std::find(particles_.is_void.begin(), particles_.is_void.end(), 1) !=
+                  particles_.is_void.end() ||
+              std::any_of(run.inflow.begin(), run.inflow.end(),
+                          [](const InflowSpec& s) { return s.is_void; });
 }
 
 SimulationState Simulation::state() const {
-  return SimulationState{particles_, mesh_,  points_,   time_,    last_dt_,
-                         plastic_work_, steps_, rebuilds_, steps_since_rebuild_};
+  return SimulationState{particles_, mesh_,    points_,   time_,
+                         last_dt_,   plastic_work_, steps_, rebuilds_,
+                         steps_since_rebuild_, void_removed_, void_added_};
 }
 
 void Simulation::rebuild_mesh() {
@@ -84,9 +111,10 @@ void Simulation::update_signal_speed() {
 // The CFL step; below run.dt_min the run has stalled (a collapsing or tangling cell), and the
 // error names the particle that limits the step.
 double Simulation::stable_timestep() const {
-  const double dt = cfl_timestep(mesh_, particles_, signal_speed_, run_.cfl);
+  const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
+  const double dt = cfl_timestep(mesh_, particles_, signal_speed_, run_.cfl, void_has_step);
   if (dt >= run_.dt_min) return dt;
-  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_);
+  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_, void_has_step);
   throw PhysicsError(fmt::format(
       "step {}, t = {:.6g} s: the stable timestep {:.6g} s fell below run.dt_min = {:.6g} s; "
       "it is set by particle {} (material '{}') at ({:.6g}, {:.6g}) m, cell area {:.6g} m^2, "
@@ -120,6 +148,8 @@ double Simulation::step(double max_dt) {
     throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_ + 1, time_ + dt, e.what()));
   }
   update_equation_of_state(particles_, materials_);
+  if (run_.void_control.motion == VoidMotion::kinematic)
+    kinematic_void_.update_velocities(mesh_, points_, run_.void_control, run_.inflow, particles_);
   move_particles(dt);
   time_ += dt;
   last_dt_ = dt;
@@ -137,6 +167,15 @@ double Simulation::step(double max_dt) {
   if (rebuild) {
     try {
       rebuild_mesh();
+      // Void particles squeezed out or spread thin are removed or split; the mesh is then
+      // made again for the new set (solver/void_population.hpp).
+      if (has_void_) {
+        const VoidPopulationChange change =
+            void_population_.adjust(mesh_, run_.void_control, particles_);
+        void_removed_ += change.removed;
+        void_added_ += change.added;
+        if (change.any()) mesh_builder_.build(particles_, domain_, mesh_, points_);
+      }
     } catch (const PhysicsError& e) {
       throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_, time_, e.what()));
     }
@@ -147,11 +186,27 @@ double Simulation::step(double max_dt) {
 // eq. (45), x^{n+1} = x^n + dt (w^n + w^{n+1}) / 2, with w the velocity of the particle's cell
 // as its faces move: w^n the face-consistent velocity of the faces' u* (the centroid's),
 // w^{n+1} = w^n + (u^{n+1} - u^n), the cell's own acceleration (docs/method.md, "Particle
-// motion").
+// motion"). Kinematic void particles move with their own velocity (solver/void_motion.hpp).
 void Simulation::move_particles(double dt) {
   const auto n = static_cast<long>(particles_.size());
+  const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
+    if (kinematic_void && particles_.is_void[i]) {
+      double dx = 0.5 * dt * (old_u_[i] + particles_.u[i]);
+      double dy = 0.5 * dt * (old_v_[i] + particles_.v[i]);
+      // The void has no timestep of its own: a void particle moves at most a fraction of its
+      // cell's size in a step, lagging behind (and then removed) rather than jumping.
+      const double limit = kVoidStepFraction * cell_size(mesh_, i);
+      const double distance = std::hypot(dx, dy);
+      if (distance > limit) {
+        dx *= limit / distance;
+        dy *= limit / distance;
+      }
+      particles_.x[i] += dx;
+      particles_.y[i] += dy;
+      continue;
+    }
     particles_.x[i] += dt * (face_u_[i] + 0.5 * (particles_.u[i] - old_u_[i]));
     particles_.y[i] += dt * (face_v_[i] + 0.5 * (particles_.v[i] - old_v_[i]));
   }

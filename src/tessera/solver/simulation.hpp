@@ -23,6 +23,8 @@
 #include "tessera/solver/inflow_aperture.hpp"
 #include "tessera/solver/run_control.hpp"
 #include "tessera/solver/simulation_state.hpp"
+#include "tessera/solver/void_motion.hpp"
+#include "tessera/solver/void_population.hpp"
 
 namespace tessera {
 
@@ -50,6 +52,9 @@ class Simulation {
   // Plastic work done since the start [J per metre of depth]; it is part of the internal energy.
   double plastic_work() const { return plastic_work_; }
   double last_dt() const { return last_dt_; }
+  // Void particles removed and added since the start (solver/void_population.hpp).
+  long void_removed() const { return void_removed_; }
+  long void_added() const { return void_added_; }
   const Particles& particles() const { return particles_; }
   const Mesh& mesh() const { return mesh_; }
   const PointPositions& points() const { return points_; }
@@ -75,7 +80,10 @@ class Simulation {
   HydroOperator hydro_;
   DeviatoricOperator deviatoric_;
   InflowAperture inflow_;
+  KinematicVoid kinematic_void_;
+  VoidPopulation void_population_;
   bool any_strength_ = false;
+  bool has_void_ = false;  // void particles now or through an inflow
   std::vector<double> old_u_, old_v_;
   std::vector<double> face_u_, face_v_;  // face-consistent (centroid) velocity of each cell
   std::vector<double> signal_speed_;  // longitudinal wave speed per particle
@@ -85,6 +93,7 @@ class Simulation {
   long steps_ = 0;
   long rebuilds_ = 0;
   int steps_since_rebuild_ = 0;
+  long void_removed_ = 0, void_added_ = 0;
 };
 
 }  // namespace tessera

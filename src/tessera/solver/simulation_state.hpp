@@ -19,6 +19,7 @@ struct SimulationState {
   long steps = 0;
   long rebuilds = 0;
   int steps_since_rebuild = 0;
+  long void_removed = 0, void_added = 0;  // void particles, since the start
 };
 
 }  // namespace tessera

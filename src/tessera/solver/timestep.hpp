@@ -15,11 +15,16 @@
 namespace tessera {
 
 // signal_speed: per particle, the fastest wave speed (the sound speed for a fluid).
+// With void_has_step false (the kinematic void, which has no waves of its own) void cells do
+// not limit the step and a material cell does not count the velocity of a void neighbour: the
+// step comes from the materials alone. Only when there is no material at all do the void
+// cells set it, by the relative normal velocity of their neighbours (no cell crossed in one
+// step).
 double cfl_timestep(const Mesh& mesh, const Particles& particles,
-                    const std::vector<double>& signal_speed, double cfl);
+                    const std::vector<double>& signal_speed, double cfl, bool void_has_step);
 
 // The cell whose CFL step is the smallest (the lowest index among equals).
 std::size_t cfl_limiting_cell(const Mesh& mesh, const Particles& particles,
-                              const std::vector<double>& signal_speed);
+                              const std::vector<double>& signal_speed, bool void_has_step);
 
 }  // namespace tessera

@@ -1,0 +1,74 @@
+#include "tessera/solver/void_motion.hpp"
+
+#include <cmath>
+
+#include "tessera/solver/inflow_aperture.hpp"
+
+namespace tessera {
+
+void KinematicVoid::update_velocities(const Mesh& mesh, const PointPositions& points,
+                                      const VoidControl& control,
+                                      const std::vector<InflowSpec>& inflow,
+                                      Particles& particles) {
+  const auto n = static_cast<long>(mesh.n_cells);
+  new_u_.resize(n);
+  new_v_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    new_u_[c] = particles.u[c];
+    new_v_[c] = particles.v[c];
+    if (!particles.is_void[c]) continue;
+    const int ci = static_cast<int>(c);
+    double surface_weight = 0.0, surface_u = 0.0, surface_v = 0.0;
+    double void_weight = 0.0, void_u = 0.0, void_v = 0.0;
+    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      const int nb = mesh.neighbour(f, ci);
+      const double length = mesh.face_length[f];
+      // Unit normal from this cell toward the neighbour.
+      const double sign = mesh.outward_sign(f, ci);
+      const double nx = sign * mesh.face_normal_x[f], ny = sign * mesh.face_normal_y[f];
+      if (mesh.is_wall_face(f)) {
+        // The mirror image across a wall moving at w along n: normal velocity 2 w - u_n.
+        const double w = wall_face_velocity(inflow, mesh, f);
+        const double un = particles.u[c] * nx + particles.v[c] * ny;
+        const double weight = length / std::hypot(points.x[nb] - points.x[c],
+                                                  points.y[nb] - points.y[c]);
+        void_weight += weight;
+        void_u += weight * (particles.u[c] + 2.0 * (w - un) * nx);
+        void_v += weight * (particles.v[c] + 2.0 * (w - un) * ny);
+        continue;
+      }
+      if (particles.is_void[nb]) {
+        const double weight = length / std::hypot(points.x[nb] - points.x[c],
+                                                  points.y[nb] - points.y[c]);
+        void_weight += weight;
+        void_u += weight * particles.u[nb];
+        void_v += weight * particles.v[nb];
+        continue;
+      }
+      // A material neighbour: follow it, drawn toward it by H V_ERR (eq. 48).
+      const double volume = particles.volume(nb);
+      const double volume_error = (mesh.cell_area[nb] - volume) / volume;
+      const double gain = control.gain * std::sqrt(mesh.cell_area[nb]) / control.flow_time;
+      const double pull = gain * volume_error;
+      surface_weight += length;
+      surface_u += length * (particles.u[nb] + pull * nx);
+      surface_v += length * (particles.v[nb] + pull * ny);
+    }
+    if (surface_weight > 0.0) {
+      new_u_[c] = surface_u / surface_weight;
+      new_v_[c] = surface_v / surface_weight;
+    } else if (void_weight > 0.0) {
+      new_u_[c] = void_u / void_weight;
+      new_v_[c] = void_v / void_weight;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    particles.u[c] = new_u_[c];
+    particles.v[c] = new_v_[c];
+  }
+}
+
+}  // namespace tessera

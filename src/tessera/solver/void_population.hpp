@@ -1,0 +1,40 @@
+#pragma once
+// How many void particles there are, and where (docs/method.md, "Void particles"). Void
+// particles only keep the mesh whole around free surfaces (section 3.5), so their number is
+// ours to choose. At each rebuild, on the fresh mesh:
+//  - a void cell smaller than remove_fraction of its reference area is removed: void squeezed
+//    out between approaching surfaces, a bubble closed by the material, void crushed against a
+//    wall. The space goes to its neighbours; two surfaces that meet become an interface;
+//  - a void cell larger than split_ratio times its reference area is split in two (the new
+//    particle, a copy of the old, halfway from it toward its cell's farthest vertex), so free
+//    surfaces keep their resolution as void opens behind them.
+// The reference area of a void cell that touches material is the mean area of its material
+// neighbours (the local resolution of the surface); of any other void cell, its own
+// thermodynamic volume m / rho (its initial area for the kinematic void; a split copies it, so
+// splitting a cell halves its area and not its reference: splits converge).
+// Material particles are never removed or added and keep their order; removed void particles
+// close up the arrays, new ones are appended.
+#include <cstdint>
+#include <vector>
+
+#include "tessera/core/particles.hpp"
+#include "tessera/mesh/mesh.hpp"
+#include "tessera/solver/run_control.hpp"
+
+namespace tessera {
+
+struct VoidPopulationChange {
+  long removed = 0, added = 0;
+  bool any() const { return removed > 0 || added > 0; }
+};
+
+class VoidPopulation {
+ public:
+  VoidPopulationChange adjust(const Mesh& mesh, const VoidControl& control, Particles& particles);
+
+ private:
+  std::vector<std::uint8_t> remove_;
+  std::vector<int> split_toward_vertex_;  // per cell: the vertex a split aims at, or -1
+};
+
+}  // namespace tessera
