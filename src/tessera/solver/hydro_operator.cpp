@@ -64,29 +64,41 @@ void HydroOperator::reconstruct(const Mesh& mesh, const PointPositions& points,
                                                   density_gx_[c], density_gy_[c], ci, noise_rho);
     const double psi_p = barth_jespersen_factor(mesh, points, coupled, pressure_,
                                                 pressure_gx_[c], pressure_gy_[c], ci, noise_p);
-    // One factor for both velocity components, so the limited velocity field keeps its
-    // direction within each cell.
-    const double psi_u = std::min(
-        barth_jespersen_factor(mesh, points, coupled, velocity_x_, velocity_x_gx_[c],
-                               velocity_x_gy_[c], ci, noise_u),
-        barth_jespersen_factor(mesh, points, coupled, velocity_y_, velocity_y_gx_[c],
-                               velocity_y_gy_[c], ci, noise_u));
+    // One factor per velocity component. A shared factor (the smaller of the two) handed the
+    // limiting of the transverse velocity, a perturbation at a planar shock, to the streamwise
+    // velocity: its gradient then differed from particle to particle along the shock front,
+    // which fed the transverse perturbation back (odd-even rows; docs/method.md, "Reconstruction
+    // and limiting"; tests/verification/test_strong_shock.cpp).
+    // The void (section 3.5) keeps the shared factor and the velocity clip below: its flow only
+    // has to hold the free surfaces' cells at their volume, and with the sharper velocity
+    // reconstruction a stirred void drifted onto a block at rest until the surface cells'
+    // volume error reached 5 % (tests/verification/test_void.cpp holds it below 1 %).
+    double psi_u = barth_jespersen_factor(mesh, points, coupled, velocity_x_, velocity_x_gx_[c],
+                                          velocity_x_gy_[c], ci, noise_u);
+    double psi_v = barth_jespersen_factor(mesh, points, coupled, velocity_y_, velocity_y_gx_[c],
+                                          velocity_y_gy_[c], ci, noise_u);
+    if (particles.is_void[c]) psi_u = psi_v = std::min(psi_u, psi_v);
     density_gx_[c] *= psi_rho;
     density_gy_[c] *= psi_rho;
     pressure_gx_[c] *= psi_p;
     pressure_gy_[c] *= psi_p;
     velocity_x_gx_[c] *= psi_u;
     velocity_x_gy_[c] *= psi_u;
-    velocity_y_gx_[c] *= psi_u;
-    velocity_y_gy_[c] *= psi_u;
+    velocity_y_gx_[c] *= psi_v;
+    velocity_y_gy_[c] *= psi_v;
   }
 }
 
 namespace {
 
 // The face value reconstructed from one side may not pass the mean of the two cell values:
-// the reconstructions of the two sides never cross, so a face between approaching cells
-// always sees the compression (our addition to the limiter; docs/method.md).
+// the reconstructions of the two sides never cross (our addition to the limiter;
+// docs/method.md). Applied to density and pressure; to the normal velocity only between void
+// cells (see reconstruct()). Inside a shock front the velocity clip set both sides of the faces
+// across the shock to the mean of the two cells, row by row, and a row-to-row (odd-even)
+// transverse perturbation grew at the front: Toro's test 3 on a square lattice reached
+// |v| = 3.7 % of u* with it and stays at round-off (6e-7 u*) without it
+// (tests/verification/test_strong_shock.cpp, docs/method.md).
 double clip_to_own_half(double face_value, double own, double other) {
   const double mean = 0.5 * (own + other);
   return std::clamp(face_value, std::min(own, mean), std::max(own, mean));
@@ -118,11 +130,12 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
                        velocity_x_[c] * mesh.face_normal_x[f] + velocity_y_[c] * mesh.face_normal_y[f],
                        0.0, 0.0};
   };
-  auto clip = [](RiemannSide& face, const RiemannSide& own, const RiemannSide& other) {
+  auto clip = [&](RiemannSide& face, const RiemannSide& own, const RiemannSide& other, int c) {
     face.density = clip_to_own_half(face.density, own.density, other.density);
     face.pressure = clip_to_own_half(face.pressure, own.pressure, other.pressure);
-    face.normal_velocity =
-        clip_to_own_half(face.normal_velocity, own.normal_velocity, other.normal_velocity);
+    if (particles.is_void[c])
+      face.normal_velocity =
+          clip_to_own_half(face.normal_velocity, own.normal_velocity, other.normal_velocity);
   };
   // Section 3.5, criterion (iii): the void cell at a material face sees a piston moving with
   // the material's normal velocity plus dU = H V_ERR, eqs (47)-(48); "toward the material" is
@@ -149,7 +162,7 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
       const double wall_velocity = wall_face_velocity(inflow_, mesh, f);
       RiemannSide mirror_centre = left_centre;
       mirror_centre.normal_velocity = 2.0 * wall_velocity - left_centre.normal_velocity;
-      clip(left, left_centre, mirror_centre);
+      clip(left, left_centre, mirror_centre, l);
       RiemannSide right = left;
       right.normal_velocity = 2.0 * wall_velocity - left.normal_velocity;
       const RiemannSolution star = riemann.solve(left, right);
@@ -164,8 +177,8 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
     const double right_tension_limit = materials[particles.material[r]].eos->min_pressure();
     const FaceKind kind = coupling.face_kind[f];
     if (kind != FaceKind::free_surface) {
-      clip(left, left_centre, right_centre);
-      clip(right, right_centre, left_centre);
+      clip(left, left_centre, right_centre, l);
+      clip(right, right_centre, left_centre, r);
       const RiemannSolution star = riemann.solve(left, right);
       if (kind == FaceKind::slip_interface && star.pressure < 0.0) {
         // A frictionless interface carries no tension (section 4.3): under tension its two

@@ -1,0 +1,114 @@
+// Verification: a strong planar shock stays planar. Toro's test 3 (Riemann Solvers and Numerical
+// Methods for Fluid Dynamics, table 4.1): ideal gas, gamma = 1.4, (rho, u, p) = (1, 0, 1000) |
+// (1, 0, 0.01) at x = 0.5, t = 0.012 s, in the channel [0, 1] x [0, 0.05] with reflective walls,
+// lattice spacing 0.0025 (8,000 particles square, 9,178 hexagonal), MUSCL, CFL 0.3.
+// Exact: p* = 460.894, u* = 19.5975, shocked density 5.99924, shock speed 23.5160.
+//
+// The flow is one-dimensional, so the transverse velocity v and the scatter of the shocked
+// density measure how well the scheme keeps a strong shock planar. A shared Barth-Jespersen
+// factor for u and v, and the own-half clip of the normal velocity, let an odd-even row
+// perturbation grow at the front (|v| 5 % of u*, density scatter 6 % on the square lattice;
+// docs/method.md, "Reconstruction and limiting").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tessera/riemann/exact_riemann.hpp"
+#include "tessera/setup/deck.hpp"
+#include "tessera/solver/simulation.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr double kEndTime = 0.012;     // [s]
+constexpr double kDiaphragm = 0.5;     // [m]
+constexpr double kHeight = 0.05;       // channel height [m]
+constexpr double kSpacing = 0.0025;    // lattice spacing [m]
+constexpr double kShockSpeed = 23.5160;  // [m/s], Rankine-Hugoniot with the exact p*
+
+const ExactRiemannProblem& exact_toro3() {
+  static const ExactRiemannProblem exact({1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, 1.4);
+  return exact;
+}
+
+// Toro 3 from examples/sod.toml with the states, time, CFL and lattice replaced.
+Particles run_toro3(const std::string& lattice) {
+  std::vector<std::string> overrides = {
+      fmt::format("run.end_time={}", kEndTime), "run.cfl=0.3", "run.reconstruction=\"muscl\"",
+      fmt::format("domain.y_max={}", kHeight), "region[0].pressure=1000.0",
+      "region[1].density=1.0", "region[1].pressure=0.01"};
+  for (int r = 0; r < 2; ++r) {
+    overrides.push_back(fmt::format("region[{}].y_max={}", r, kHeight));
+    overrides.push_back(fmt::format("region[{}].spacing={}", r, kSpacing));
+    overrides.push_back(fmt::format("region[{}].lattice=\"{}\"", r, lattice));
+  }
+  const Problem problem =
+      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "sod.toml", overrides);
+  EXPECT_DOUBLE_EQ(problem.run.end_time, kEndTime);
+  Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+  while (sim.time() < kEndTime * (1.0 - 1e-12)) sim.step(kEndTime - sim.time());
+  return sim.particles();
+}
+
+class StrongShock : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StrongShock, StaysPlanarOnTheLattice) {
+  const ExactRiemannProblem& exact = exact_toro3();
+  const double u_star = exact.star_velocity();
+  ASSERT_NEAR(u_star, 19.5975, 1e-3);
+  ASSERT_NEAR(exact.star_pressure(), 460.894, 1e-2);
+  const double rho_shocked = exact.sample(0.5 * (u_star + kShockSpeed)).density;
+  ASSERT_NEAR(rho_shocked, 5.99924, 1e-4);
+  const double rho_lowest = exact.sample(0.5 * u_star).density;  // the rarefied gas, 0.57506
+
+  const Particles p = run_toro3(GetParam());
+  // The shocked slab between the contact and the shock, away from both.
+  const double slab_begin = kDiaphragm + u_star * kEndTime + 0.005;
+  const double slab_end = kDiaphragm + kShockSpeed * kEndTime - 0.01;
+  double fastest_v = 0.0, fastest_v_slab = 0.0, l1 = 0.0;
+  double n = 0.0, sum = 0.0, sum_sq = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    fastest_v = std::max(fastest_v, std::abs(p.v[i]));
+    const double rho_exact = exact.sample((p.x[i] - kDiaphragm) / kEndTime).density;
+    l1 += std::abs(p.density[i] - rho_exact) * p.volume(i);
+    if (p.x[i] > slab_begin && p.x[i] < slab_end) {
+      fastest_v_slab = std::max(fastest_v_slab, std::abs(p.v[i]));
+      n += 1.0;
+      sum += p.density[i];
+      sum_sq += p.density[i] * p.density[i];
+    }
+  }
+  const double mean = sum / n;
+  const double scatter = std::sqrt(std::max(0.0, sum_sq / n - mean * mean)) / mean;
+  // Mean |rho - rho_exact| over the tube, as a fraction of the density range of the solution.
+  const double l1_fraction = l1 / (1.0 * kHeight) / (rho_shocked - rho_lowest);
+  std::printf("Toro 3 %s: %zu particles, max |v| / u* = %.3g (shocked slab %.3g), slab: %.0f "
+              "particles, mean rho %.5f (exact %.5f), scatter %.3f%%, L1(rho) %.3f%% of the "
+              "range\n",
+              GetParam().c_str(), p.size(), fastest_v / u_star, fastest_v_slab / u_star, n, mean,
+              rho_shocked, 100.0 * scatter, 100.0 * l1_fraction);
+  ASSERT_GT(n, 1000.0);
+  EXPECT_NEAR(mean, rho_shocked, 0.01 * rho_shocked);
+  EXPECT_LT(scatter, 0.01);
+  EXPECT_LT(l1_fraction, 0.02);
+  EXPECT_LT(fastest_v_slab, 1e-3 * u_star);
+  // Anywhere: on the square lattice the flow is 1-D up to round-off (observed 6e-7 u*). The
+  // hexagonal lattice cannot continue through a wall between two rows (a row and its mirror
+  // image are not staggered), so the wall rows' cells differ from the others and the front
+  // sets them moving across the channel as it passes, at first order too: 2.3 % of u*
+  // observed at the front in the two rows next to each wall, 0.3 % in the other rows.
+  EXPECT_LT(fastest_v, (GetParam() == "square" ? 1e-3 : 3e-2) * u_star);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lattices, StrongShock, ::testing::Values("square", "hexagonal"),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace tessera
