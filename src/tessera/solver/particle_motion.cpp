@@ -2,10 +2,11 @@
 
 namespace tessera {
 
-void face_consistent_velocity(const Mesh& mesh, const PointPositions& points,
-                              const std::vector<double>& face_velocity_left,
-                              const std::vector<double>& face_velocity_right,
-                              std::vector<double>& velocity_x, std::vector<double>& velocity_y) {
+void generator_velocity(const Mesh& mesh, const PointPositions& points,
+                        const std::vector<double>& face_velocity_left,
+                        const std::vector<double>& face_velocity_right,
+                        const std::vector<double>& cell_u, const std::vector<double>& cell_v,
+                        std::vector<double>& velocity_x, std::vector<double>& velocity_y) {
   const auto n = static_cast<long>(mesh.n_cells);
   velocity_x.resize(n);
   velocity_y.resize(n);
@@ -13,7 +14,19 @@ void face_consistent_velocity(const Mesh& mesh, const PointPositions& points,
   for (long c = 0; c < n; ++c) {
     const int ci = static_cast<int>(c);
     const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
-    // The centroid of the polygon, relative to the particle (triangles from the particle).
+    velocity_x[c] = cell_u[c];
+    velocity_y[c] = cell_v[c];
+    // Which walls the cell touches (a corner image is not a wall face of its own).
+    bool x_wall = false, y_wall = false;
+    for (int k = begin; k < end; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (!mesh.is_wall_face(f)) continue;
+      const std::size_t g = static_cast<std::size_t>(mesh.face_right[f]) - mesh.n_cells;
+      x_wall = x_wall || (mesh.ghost_flip_x[g] && !mesh.ghost_flip_y[g]);
+      y_wall = y_wall || (mesh.ghost_flip_y[g] && !mesh.ghost_flip_x[g]);
+    }
+    if (!x_wall && !y_wall) continue;
+    // The centroid of the polygon, from triangles about the particle.
     const double xp = points.x[c], yp = points.y[c];
     double twice_area = 0.0, cx = 0.0, cy = 0.0;
     for (int k = begin; k < end; ++k) {
@@ -38,8 +51,8 @@ void face_consistent_velocity(const Mesh& mesh, const PointPositions& points,
       sx += swept * (mesh.face_mid_x[f] - cx);
       sy += swept * (mesh.face_mid_y[f] - cy);
     }
-    velocity_x[c] = sx / (0.5 * twice_area);
-    velocity_y[c] = sy / (0.5 * twice_area);
+    if (x_wall) velocity_x[c] = sx / (0.5 * twice_area);
+    if (y_wall) velocity_y[c] = sy / (0.5 * twice_area);
   }
 }
 

@@ -7,15 +7,18 @@
 
 namespace tessera {
 
-// The velocity of each cell's centroid x_c implied by the normal velocities of its faces: a
+// The velocity at level n with which each particle enters eq. (45): its cell's own velocity
+// (u, v), except normal to a reflective wall or inflow aperture that the cell touches, where
+// it is the velocity of the cell's centroid implied by the normal velocities of its faces. A
 // face of length S_k moving along its outward normal at w_k sweeps area w_k S_k about its
 // midpoint x_k, so d(V x_c)/dt = sum_k w_k S_k x_k and, with dV/dt = sum_k w_k S_k,
-// dx_c/dt = (1/V) sum_k w_k S_k (x_k - x_c). For any uniform velocity U, w_k = U . n_k gives
-// exactly U (sum_k S_k (x_k - x_c) n_k^T = V I on a closed polygon).
-// face_velocity_left/right: each side's view of the face's normal velocity (left to right).
-void face_consistent_velocity(const Mesh& mesh, const PointPositions& points,
-                              const std::vector<double>& face_velocity_left,
-                              const std::vector<double>& face_velocity_right,
-                              std::vector<double>& velocity_x, std::vector<double>& velocity_y);
+//   dx_c/dt = (1/V) sum_k w_k S_k (x_k - x_c),
+// which is exactly U for any uniform velocity U (sum_k S_k (x_k - x_c) n_k^T = V I on a closed
+// polygon). face_velocity_left/right: each side's view of the face's normal velocity u*.
+void generator_velocity(const Mesh& mesh, const PointPositions& points,
+                        const std::vector<double>& face_velocity_left,
+                        const std::vector<double>& face_velocity_right,
+                        const std::vector<double>& cell_u, const std::vector<double>& cell_v,
+                        std::vector<double>& velocity_x, std::vector<double>& velocity_y);
 
 }  // namespace tessera

@@ -137,8 +137,8 @@ double Simulation::step(double max_dt) {
   try {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces);
     hydro_.apply(dt, mesh_, points_, coupling_, materials_, particles_);
-    face_consistent_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
-                             face_u_, face_v_);
+    generator_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
+                       old_u_, old_v_, face_u_, face_v_);
     if (any_strength_) {
       deviatoric_.apply(dt, mesh_, points_, coupling_, materials_, hydro_.face_velocity(),
                         hydro_.face_parted(), particles_);
@@ -183,10 +183,11 @@ double Simulation::step(double max_dt) {
   return dt;
 }
 
-// eq. (45), x^{n+1} = x^n + dt (w^n + w^{n+1}) / 2, with w the velocity of the particle's cell
-// as its faces move: w^n the face-consistent velocity of the faces' u* (the centroid's),
-// w^{n+1} = w^n + (u^{n+1} - u^n), the cell's own acceleration (docs/method.md, "Particle
-// motion"). Kinematic void particles move with their own velocity (solver/void_motion.hpp).
+// eq. (45), x^{n+1} = x^n + dt (w^n + w^{n+1}) / 2, with w^n the particle's velocity at level n,
+// which next to a wall follows the wall's kinematics (solver/particle_motion.hpp), and
+// w^{n+1} = w^n + (u^{n+1} - u^n); away from walls w = u and this is eq. (45) exactly
+// (docs/method.md, "Particle motion"). Kinematic void particles move with their own velocity
+// (solver/void_motion.hpp).
 void Simulation::move_particles(double dt) {
   const auto n = static_cast<long>(particles_.size());
   const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;

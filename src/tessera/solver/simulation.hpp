@@ -85,7 +85,7 @@ class Simulation {
   bool any_strength_ = false;
   bool has_void_ = false;  // void particles now or through an inflow
   std::vector<double> old_u_, old_v_;
-  std::vector<double> face_u_, face_v_;  // face-consistent (centroid) velocity of each cell
+  std::vector<double> face_u_, face_v_;  // generator velocity at level n (particle_motion.hpp)
   std::vector<double> signal_speed_;  // longitudinal wave speed per particle
   double plastic_work_ = 0.0;
   double time_ = 0.0;

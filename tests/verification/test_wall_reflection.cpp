@@ -1,0 +1,146 @@
+// Verification: gas striking a reflective wall, from Mach 1.3 to 130, and Noh's problem in a
+// walled box. Both have exact solutions (Rankine-Hugoniot; Noh, J. Comput. Phys. 72, 1987), and
+// both used to stop with a particle pushed through the wall (docs/method.md, "Particle
+// motion").
+//
+// Wall reflection: an ideal gas (gamma = 1.4, rho1 = 1, p1 = 0.4, c1 = sqrt(0.56)) moving at
+// -u0 into the wall x = 0. The reflected shock leaves the wall at speed
+//   S = (gamma - 3)/4 u0 + sqrt(((gamma + 1)/4 u0)^2 + c1^2)
+// with the gas at rest behind it: rho2 = rho1 (u0 + S)/S, p2 = p1 + rho1 (u0 + S) u0.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "tessera/core/domain.hpp"
+#include "tessera/core/material.hpp"
+#include "tessera/eos/ideal_gas.hpp"
+#include "tessera/solver/simulation.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr double kSpacing = 0.0025;  // [m] the issue's resolution
+constexpr double kGamma = 1.4;
+
+struct WallShock {
+  double speed, density;
+};
+
+WallShock exact_wall_shock(double u0, double rho1, double p1) {
+  const double c1 = std::sqrt(kGamma * p1 / rho1);
+  const double a = 0.25 * (kGamma + 1.0) * u0;
+  const double speed = 0.25 * (kGamma - 3.0) * u0 + std::sqrt(a * a + c1 * c1);
+  return {speed, rho1 * (u0 + speed) / speed};
+}
+
+// Gas of the given state at rest or moving at u along x, on a square lattice filling the box
+// [0, width] x [0, height].
+Particles square_lattice(double width, double height, double density, double pressure,
+                         double gamma, double u) {
+  Particles p;
+  const int nx = static_cast<int>(std::lround(width / kSpacing));
+  const int ny = static_cast<int>(std::lround(height / kSpacing));
+  const double e = pressure / ((gamma - 1.0) * density);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      p.add((i + 0.5) * kSpacing, (j + 0.5) * kSpacing, u, 0.0, density * kSpacing * kSpacing,
+            density, e, 0, false);
+  return p;
+}
+
+class WallReflection : public ::testing::TestWithParam<double> {};
+
+TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
+  const double u0 = GetParam();
+  const double rho1 = 1.0, p1 = 0.4;
+  const double length = 0.25, height = 4 * kSpacing;
+  const WallShock exact = exact_wall_shock(u0, rho1, p1);
+  const double end_time = 0.6 * length / exact.speed;  // the shock has crossed 60 % of the tube
+  MaterialTable materials{fluid_material("gas", std::make_shared<IdealGas>(kGamma))};
+  RunControl run;
+  run.end_time = end_time;
+  run.cfl = 0.3;
+  // The gas keeps streaming in through the far wall (section 4.4's inflow aperture), so the
+  // tube stays full instead of a rarefaction opening behind the gas.
+  InflowSpec inflow;
+  inflow.wall = Wall::x_max;
+  inflow.from = 0.0;
+  inflow.to = height;
+  inflow.speed = u0;
+  inflow.spacing = kSpacing;
+  inflow.is_void = false;
+  inflow.density = rho1;
+  inflow.internal_energy = p1 / ((kGamma - 1.0) * rho1);
+  run.inflow.push_back(inflow);
+  Simulation sim(Domain{0.0, length, 0.0, height}, materials,
+                 square_lattice(length, height, rho1, p1, kGamma, -u0), run);
+  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
+  const Particles& q = sim.particles();
+  // Density L1 over the tube, relative to the jump; every particle inside the box.
+  double l1 = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    ASSERT_GT(q.x[i], 0.0);
+    ASSERT_LT(q.x[i], length);
+    const double expected = q.x[i] < exact.speed * end_time ? exact.density : rho1;
+    l1 += std::abs(q.density[i] - expected) * q.volume(i);
+    volume += q.volume(i);
+  }
+  l1 /= volume * (exact.density - rho1);
+  // The first cell is short of the exact density: wall heating, the known start-up error of
+  // Lagrangian schemes at a wall (Noh 1987), which grows with the Mach number.
+  double wall_density = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.x[i] < 0.5 * kSpacing) wall_density = std::max(wall_density, q.density[i]);
+  RecordProperty("mach", std::to_string(u0 / std::sqrt(kGamma * p1 / rho1)));
+  RecordProperty("density_l1_over_jump", std::to_string(l1));
+  RecordProperty("wall_cell_density_over_exact", std::to_string(wall_density / exact.density));
+  std::printf("wall reflection u0 = %g (Mach %.1f): %zu steps, L1(rho)/jump = %.4f, wall cell "
+              "density %.3f of exact\n",
+              u0, u0 / std::sqrt(kGamma * p1 / rho1), static_cast<std::size_t>(sim.step_count()),
+              l1, wall_density / exact.density);
+  EXPECT_LE(l1, u0 >= 100.0 ? 0.05 : 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Mach1p3To130, WallReflection, ::testing::Values(1.5, 2.0, 5.0, 20.0, 100.0));
+
+// Noh's problem in the quarter plane: cold gas (gamma = 5/3) streaming radially inward at unit
+// speed. The shock moves out at t/3; behind it rho = 16 and the gas is at rest; ahead of it the
+// converging flow has rho = 1 + t/r. The axes are the mirror planes of the full problem; the
+// outer walls hold the gas back, so the far corner is left out of the comparison.
+TEST(Noh, CylindricalImplosionInAWalledBoxMatchesTheExactDensity) {
+  const double gamma = 5.0 / 3.0, box = 0.3, end_time = 0.15;
+  MaterialTable materials{fluid_material("gas", std::make_shared<IdealGas>(gamma))};
+  Particles p = square_lattice(box, box, 1.0, 1e-6, gamma, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    p.u[i] = -p.x[i] / r;
+    p.v[i] = -p.y[i] / r;
+  }
+  RunControl run;
+  run.end_time = end_time;
+  run.cfl = 0.3;
+  Simulation sim(Domain{0.0, box, 0.0, box}, materials, p, run);
+  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
+  const Particles& q = sim.particles();
+  const double shock = end_time / 3.0, compared = 0.12;
+  double l1 = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    ASSERT_TRUE(q.x[i] > 0.0 && q.x[i] < box && q.y[i] > 0.0 && q.y[i] < box);
+    const double r = std::hypot(q.x[i], q.y[i]);
+    if (r > compared) continue;
+    const double expected = r < shock ? 16.0 : 1.0 + end_time / r;
+    l1 += std::abs(q.density[i] - expected) * q.volume(i);
+    volume += q.volume(i);
+  }
+  l1 /= volume * 15.0;
+  RecordProperty("density_l1_over_jump", std::to_string(l1));
+  std::printf("Noh: %ld steps, L1(rho)/jump within r < %.2f = %.4f\n", sim.step_count(), compared,
+              l1);
+  EXPECT_LE(l1, 0.05);
+}
+
+}  // namespace
+}  // namespace tessera
