@@ -49,10 +49,15 @@ int run_command(const std::string& deck, const std::string& output,
       "done: {} steps, {} mesh rebuilds, t = {:.6g} s, {:.2f} s wall, {:.3g} particle-steps/s\n"
       "      total energy change {:.3e} (relative), mass change {:.3e}, largest surface "
       "volumetric error {:.3e}\n"
+      "{}"
       "      outputs in {}\n",
       s.steps, s.rebuilds, s.time, s.wall_seconds,
       s.wall_seconds > 0 ? static_cast<double>(s.particle_steps) / s.wall_seconds : 0.0,
       s.relative_energy_error, s.relative_mass_error, s.largest_surface_volume_error,
+      s.void_removed + s.void_added > 0
+          ? fmt::format("      void particles: {} removed, {} added\n", s.void_removed,
+                        s.void_added)
+          : std::string(),
       directory.string());
   return 0;
 }

@@ -31,6 +31,12 @@ ProgressReport::ProgressReport(std::ostream& out, bool terminal, bool quiet, dou
       started_(Clock::now()),
       last_report_(started_) {}
 
+bool ProgressReport::due() const {
+  if (quiet_) return false;
+  const double since_last = std::chrono::duration<double>(Clock::now() - last_report_).count();
+  return since_last >= (terminal_ ? kTerminalSeconds : kLogSeconds);
+}
+
 void ProgressReport::update(const ProgressPoint& point, bool force) {
   if (quiet_) return;
   const auto now = Clock::now();
@@ -41,9 +47,10 @@ void ProgressReport::update(const ProgressPoint& point, bool force) {
   const double done = (point.time - start_time_) / (end_time_ - start_time_);
   const double eta = done > 0.0 ? wall * (1.0 - done) / done : -1.0;
   const std::string line = fmt::format(
-      "t = {:.4e} s ({:5.1f}%)  step {}  dt = {:.3e} s  {} particles  wall {}  ETA {}",
-      point.time, 100.0 * point.time / end_time_, point.step, point.dt, point.particles,
-      clock_time(wall), clock_time(eta));
+      "t = {:.4e} s ({:5.1f}%)  step {}  dt = {:.3e} s{}  {} particles  wall {}  ETA {}",
+      point.time, 100.0 * point.time / end_time_, point.step, point.dt,
+      point.limited_by.empty() ? std::string() : fmt::format(" ({})", point.limited_by),
+      point.particles, clock_time(wall), clock_time(eta));
   if (terminal_) {
     out_ << '\r' << line << "\x1b[K";  // erase what a longer previous line left
     line_open_ = true;

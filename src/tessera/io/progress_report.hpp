@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <iosfwd>
+#include <string>
 
 namespace tessera {
 
@@ -12,6 +13,7 @@ struct ProgressPoint {
   long step = 0;
   double dt = 0.0;  // [s]
   std::size_t particles = 0;
+  std::string limited_by;  // the material whose cell limits the step ("" = not said)
 };
 
 class ProgressReport {
@@ -19,6 +21,8 @@ class ProgressReport {
   // Nothing is written when `quiet`. `start_time` is where a restarted run began, for the ETA.
   ProgressReport(std::ostream& out, bool terminal, bool quiet, double start_time,
                  double end_time);
+  // Whether a report is due now.
+  bool due() const;
   // Reports when due (or when `force`).
   void update(const ProgressPoint& point, bool force = false);
   // Ends the updating line, so what follows starts on a fresh one.

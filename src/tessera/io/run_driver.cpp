@@ -184,7 +184,10 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
       advance_schedule(progress.next_checkpoint, output.checkpoint_interval, sim.time(),
                        tolerance);
     }
-    report.update({sim.time(), sim.step_count(), sim.last_dt(), sim.particles().size()}, at_end);
+    if (at_end || report.due())
+      report.update({sim.time(), sim.step_count(), sim.last_dt(), sim.particles().size(),
+                     sim.step_limiting_material()},
+                    true);
     if (stop.received() != 0 && !at_end) {
       summary.stop_signal = stop.received();
       write_snapshot_to(output_directory / "stopped_snapshot.h5");
@@ -205,6 +208,8 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
   const Totals final = compute_totals(sim.particles());
   summary.steps = sim.step_count();
   summary.rebuilds = sim.rebuild_count();
+  summary.void_removed = sim.void_removed();
+  summary.void_added = sim.void_added();
   summary.time = sim.time();
   summary.particle_steps =
       (sim.step_count() - first_step) * static_cast<long>(sim.particles().size());

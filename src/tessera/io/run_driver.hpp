@@ -26,6 +26,7 @@ struct RunSummary {
   double relative_energy_error = 0.0;  // (E - E0) / |E0|, E0 at t = 0
   double relative_mass_error = 0.0;
   double largest_surface_volume_error = 0.0;  // over the history rows of the whole run
+  long void_removed = 0, void_added = 0;       // void particles, since t = 0
   int stop_signal = 0;  // SIGINT or SIGTERM when the run was asked to stop early, else 0
 };
 

@@ -85,9 +85,12 @@ void check_inside(const Particles& p, const Domain& d) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!(d.contains(p.x[i], p.y[i])))
       throw PhysicsError(fmt::format(
-          "particle {} at ({:.6g}, {:.6g}) m is outside the domain [{:.6g}, {:.6g}] x [{:.6g}, "
-          "{:.6g}] m (or on a wall)",
-          i, p.x[i], p.y[i], d.x_min, d.x_max, d.y_min, d.y_max));
+          "{} {} (material index {}) at ({:.6g}, {:.6g}) m, moving at ({:.6g}, {:.6g}) m/s, "
+          "is outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m (or on a wall): it "
+          "crossed a wall in one step; lower run.cfl or rebuild the mesh more often "
+          "(run.mesh_rebuild_every)",
+          p.is_void[i] ? "void particle" : "particle", i, p.material[i], p.x[i], p.y[i], p.u[i],
+          p.v[i], d.x_min, d.x_max, d.y_min, d.y_max));
   }
 }
 

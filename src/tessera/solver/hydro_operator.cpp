@@ -275,9 +275,11 @@ void HydroOperator::update_cells(double dt, const Mesh& mesh, Particles& particl
   }
   if (bad_cell >= 0)
     throw PhysicsError(fmt::format(
-        "the volume of particle {} at ({:.6g}, {:.6g}) m became non-positive in the hydro "
-        "step: the timestep is too large for the flow (reduce run.cfl)",
-        bad_cell, particles.x[bad_cell], particles.y[bad_cell]));
+        "the volume of {} {} (material index {}) at ({:.6g}, {:.6g}) m became non-positive "
+        "in the hydro step: a crushed cell, the step too large for the flow there (lower "
+        "run.cfl, or refine the lattice where the material is squeezed)",
+        particles.is_void[bad_cell] ? "void particle" : "particle", bad_cell,
+        particles.material[bad_cell], particles.x[bad_cell], particles.y[bad_cell]));
 }
 
 }  // namespace tessera

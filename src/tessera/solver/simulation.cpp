@@ -114,13 +114,47 @@ double Simulation::stable_timestep() const {
   const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
   const double dt = cfl_timestep(mesh_, particles_, signal_speed_, run_.cfl, void_has_step);
   if (dt >= run_.dt_min) return dt;
-  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_, void_has_step);
   throw PhysicsError(fmt::format(
       "step {}, t = {:.6g} s: the stable timestep {:.6g} s fell below run.dt_min = {:.6g} s; "
-      "it is set by particle {} (material '{}') at ({:.6g}, {:.6g}) m, cell area {:.6g} m^2, "
-      "signal speed {:.6g} m/s",
-      steps_ + 1, time_, dt, run_.dt_min, i, materials_[particles_.material[i]].name,
-      particles_.x[i], particles_.y[i], mesh_.cell_area[i], signal_speed_[i]));
+      "it is set by {}",
+      steps_ + 1, time_, dt, run_.dt_min, describe_step_limit()));
+}
+
+// The cell that limits the step: which particle and material, void or not, where, how its
+// cell compares with its neighbours (crushed or not) and its signal and approach speeds.
+std::string Simulation::describe_step_limit() const {
+  if (signal_speed_.size() != particles_.size() || mesh_.n_cells != particles_.size())
+    return "no cell yet";
+  const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
+  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_, void_has_step);
+  double neighbour_area = 0.0;
+  int neighbours = 0;
+  for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
+    const int f = mesh_.cell_faces[k];
+    if (mesh_.is_wall_face(f)) continue;
+    neighbour_area += mesh_.cell_area[mesh_.neighbour(f, static_cast<int>(i))];
+    ++neighbours;
+  }
+  const double ratio = neighbours > 0 ? mesh_.cell_area[i] * neighbours / neighbour_area : 1.0;
+  const std::string kind = particles_.is_void[i] ? "void particle" : "particle";
+  std::string shape = fmt::format("its cell is {:.3g} of its neighbours' mean area", ratio);
+  if (ratio < 0.1)
+    shape += particles_.is_void[i]
+                 ? " (crushed void: raise [void] remove_fraction so it is removed sooner)"
+                 : " (a crushed cell: refine the lattice there, or lower run.cfl)";
+  return fmt::format(
+      "{} {} (material '{}') at ({:.6g}, {:.6g}) m: {}, signal speed {:.6g} m/s", kind, i,
+      materials_[particles_.material[i]].name, particles_.x[i], particles_.y[i], shape,
+      signal_speed_[i]);
+}
+
+std::string Simulation::step_limiting_material() const {
+  if (signal_speed_.size() != particles_.size() || mesh_.n_cells != particles_.size())
+    return std::string();
+  const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
+  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_, void_has_step);
+  return fmt::format("{}{}", materials_[particles_.material[i]].name,
+                     particles_.is_void[i] ? " (void)" : "");
 }
 
 double Simulation::step(double max_dt) {
@@ -203,6 +237,19 @@ void Simulation::move_particles(double dt) {
       if (distance > limit) {
         dx *= limit / distance;
         dy *= limit / distance;
+      }
+      // Toward a wall it covers at most half its distance from it, so it never crosses.
+      for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
+        const int f = mesh_.cell_faces[k];
+        if (!mesh_.is_wall_face(f)) continue;
+        const double nx = mesh_.face_normal_x[f], ny = mesh_.face_normal_y[f];  // outward
+        const int g = mesh_.face_right[f];
+        const double gap = 0.5 * ((points_.x[g] - points_.x[i]) * nx + (points_.y[g] - points_.y[i]) * ny);
+        const double toward = dx * nx + dy * ny;
+        if (toward > 0.5 * gap) {
+          dx -= (toward - 0.5 * gap) * nx;
+          dy -= (toward - 0.5 * gap) * ny;
+        }
       }
       particles_.x[i] += dx;
       particles_.y[i] += dy;

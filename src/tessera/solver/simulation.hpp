@@ -10,6 +10,7 @@
 //      vertices move with them (section 3.1).
 // The simulation never reads decks or writes files.
 #include <memory>
+#include <string>
 
 #include "tessera/core/domain.hpp"
 #include "tessera/core/material.hpp"
@@ -42,6 +43,12 @@ class Simulation {
   // Throws PhysicsError if the state goes non-physical or the stable step falls below
   // run.dt_min.
   double step(double max_dt);
+
+  // The cell that limits the stable step, described for a person: particle, material, void or
+  // not, where, crushed or not (an O(n) search: for reports and errors, not every step).
+  std::string describe_step_limit() const;
+  // The name of the material whose cell limits the step ("void" marked), for progress lines.
+  std::string step_limiting_material() const;
 
   // A copy of everything the next steps depend on, for a checkpoint.
   SimulationState state() const;
