@@ -297,3 +297,48 @@ TEST(Void, ThinLigamentPulledApartFragmentsAndTheRunGoesOn) {
 
 }  // namespace
 }  // namespace tessera
+
+namespace tessera {
+namespace {
+
+TEST(Void, CrushedWedgeBetweenClosingBlocksIsRemovedAndTheMaterialsConserve) {
+  // Two aluminium blocks close at 3 km/s (+-1.5 km/s) on a wedge of void: the left block's face
+  // is slanted, so the gap is 4 cells wide at the top and nothing at the bottom, where they
+  // touch at t = 0; nothing reaches the walls. This is the wedge between the paper's round projectile and its plate
+  // (section 4.4), where a hydrodynamic void was crushed. The squeezed void is removed, the
+  // blocks meet, and the materials' momentum and total energy stay at their initial values.
+  const double h = 2e-4, u0 = 1500.0;
+  const int nx = 60, ny = 60;  // room for the jets squeezed out of the closing gap
+  Particles p;
+  const double middle = 0.5 * nx * h, top = 0.65 * ny * h, bottom = 0.35 * ny * h;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double x = (i + 0.5) * h, y = (j + 0.5) * h;
+      const bool band = y > bottom && y < top;
+      const double face = middle - 4 * h * (y - bottom) / (top - bottom);  // the slanted face
+      const bool left = band && x < face && x > 0.25 * nx * h;
+      const bool right = band && x > middle && x < 0.75 * nx * h;
+      const bool solid = left || right;
+      p.add(x, y, left ? u0 : right ? -u0 : 0.0, 0.0, kRho0 * h * h, kRho0, 0.0, solid ? 0 : 1,
+            !solid);
+    }
+  RunControl run;
+  run.end_time = 1.0;
+  run.cfl = 0.3;
+  run.mesh_rebuild_every = 3;
+  run.void_control.flow_time = 2e-6;
+  Simulation sim(Domain{0, nx * h, 0, ny * h}, aluminium_and_void(3e8), p, run);
+  const Totals start = compute_totals(sim.particles());
+  const double t_end = 6 * h / u0;  // past the closing of the 4-cell gap (at 4 h / 2 u0)
+  while (sim.time() < t_end) sim.step(t_end - sim.time());
+  const Totals end = compute_totals(sim.particles());
+  RecordProperty("void_removed", std::to_string(sim.void_removed()));
+  EXPECT_GT(sim.void_removed(), 0);
+  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);
+  EXPECT_NEAR(end.momentum_x, start.momentum_x, 1e-12 * start.kinetic_energy / u0);
+  EXPECT_NEAR(end.momentum_y, start.momentum_y, 1e-12 * start.kinetic_energy / u0);
+  EXPECT_NEAR(end.mass, start.mass, 1e-14 * start.mass);
+}
+
+}  // namespace
+}  // namespace tessera

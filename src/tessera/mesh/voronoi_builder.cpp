@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -152,8 +153,25 @@ bool Builder::attempt(double band) {
   merge_degenerate_vertices();
   clear_vertices();
   make_faces();
-  if (!compute_face_and_cell_geometry(*points_, *mesh_))
-    throw PhysicsError("the Voronoi mesh built from the particles is invalid");
+  if (!compute_face_and_cell_geometry(*points_, *mesh_)) {
+    // Name the first cell that came out inverted: its particle and where.
+    std::string where;
+    for (std::size_t c = 0; c < mesh_->n_cells && where.empty(); ++c)
+      if (!(mesh_->cell_area[c] > 0.0))
+        where = fmt::format(": the cell of {} {} at ({:.6g}, {:.6g}) m has area {:.3g} m^2",
+                            particles_->is_void[c] ? "void particle" : "particle", c,
+                            points_->x[c], points_->y[c], mesh_->cell_area[c]);
+    for (std::size_t f = 0; f < mesh_->n_faces() && where.empty(); ++f) {
+      const int l = mesh_->face_left[f], r = mesh_->face_right[f];
+      const double dx = mesh_->vertex_x[mesh_->face_vertex_b[f]] - mesh_->vertex_x[mesh_->face_vertex_a[f]];
+      const double dy = mesh_->vertex_y[mesh_->face_vertex_b[f]] - mesh_->vertex_y[mesh_->face_vertex_a[f]];
+      if (!(dy * (points_->x[r] - points_->x[l]) - dx * (points_->y[r] - points_->y[l]) > 0.0))
+        where = fmt::format(": the face between points {} and {} at ({:.6g}, {:.6g}) and "
+                            "({:.6g}, {:.6g}) m is turned over",
+                            l, r, points_->x[l], points_->y[l], points_->x[r], points_->y[r]);
+    }
+    throw PhysicsError("the Voronoi mesh built from the particles is invalid" + where);
+  }
   return cells_inside_box();
 }
 

@@ -8,8 +8,9 @@
 // face on piecewise-linear (MUSCL) reconstructions of rho, p and velocity at the face midpoint;
 // each face flux is applied to both cells with opposite signs, so volume, momentum and energy
 // are conserved to round-off within the materials of interest. The material has no strength in
-// this step. At free surfaces the material sees p* = 0 and its own velocity, and the void a
-// piston (section 3.5), so only the void's fluxes are not conservative there. A wall face on
+// this step. At free surfaces the material sees p* = 0 and its own velocity; with the paper's
+// hydrodynamic void the void sees a piston (section 3.5), so only the void's fluxes are not
+// conservative there; the kinematic void (the default) takes no part in this operator. A wall face on
 // an inflow aperture (section 4.4) is a piston moving inward at the inflow speed.
 #include <cstdint>
 #include <memory>

@@ -196,7 +196,8 @@ double Simulation::step(double max_dt) {
   bool rebuild = inflow_added || steps_since_rebuild_ >= run_.mesh_rebuild_every;
   if (!rebuild) {
     update_point_positions(particles_, mesh_, points_);
-    rebuild = !update_mesh_geometry(points_, mesh_);
+    rebuild = !update_mesh_geometry(points_, mesh_) ||
+              (has_void_ && void_population_.removal_due(mesh_, points_, run_.void_control, particles_));
   }
   if (rebuild) {
     try {
@@ -205,7 +206,7 @@ double Simulation::step(double max_dt) {
       // made again for the new set (solver/void_population.hpp).
       if (has_void_) {
         const VoidPopulationChange change =
-            void_population_.adjust(mesh_, run_.void_control, particles_);
+            void_population_.adjust(mesh_, points_, run_.void_control, particles_);
         void_removed_ += change.removed;
         void_added_ += change.added;
         if (change.any()) mesh_builder_.build(particles_, domain_, mesh_, points_);

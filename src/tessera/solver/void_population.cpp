@@ -21,6 +21,22 @@ double reference_area(const Mesh& mesh, const Particles& particles, int c) {
   return material_neighbours > 0 ? material_area / material_neighbours : particles.volume(c);
 }
 
+// Whether void cell c is crushed: below remove_fraction of its reference area, or its particle
+// pressed against a wall (closer to it than remove_fraction of its cell's size).
+bool crushed(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
+             const Particles& particles, int c) {
+  if (mesh.cell_area[c] < control.remove_fraction * reference_area(mesh, particles, c)) return true;
+  const double size = std::sqrt(mesh.cell_area[c]);
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+    const int f = mesh.cell_faces[k];
+    if (!mesh.is_wall_face(f)) continue;
+    const int g = mesh.face_right[f];
+    const double distance = 0.5 * std::hypot(points.x[g] - points.x[c], points.y[g] - points.y[c]);
+    if (distance < control.remove_fraction * size) return true;
+  }
+  return false;
+}
+
 // The vertex of cell c farthest from its particle.
 int farthest_vertex(const Mesh& mesh, const Particles& particles, int c) {
   int farthest = -1;
@@ -38,8 +54,19 @@ int farthest_vertex(const Mesh& mesh, const Particles& particles, int c) {
 
 }  // namespace
 
-VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const VoidControl& control,
-                                            Particles& particles) {
+bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
+                                 const VoidControl& control, const Particles& particles) const {
+  const auto n = static_cast<long>(mesh.n_cells);
+  bool due = false;
+#pragma omp parallel for schedule(static) reduction(|| : due)
+  for (long c = 0; c < n; ++c)
+    if (particles.is_void[c] && crushed(mesh, points, control, particles, static_cast<int>(c)))
+      due = true;
+  return due;
+}
+
+VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositions& points,
+                                            const VoidControl& control, Particles& particles) {
   const auto n = static_cast<long>(mesh.n_cells);
   remove_.assign(n, 0);
   split_toward_vertex_.assign(n, -1);
@@ -48,7 +75,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const VoidControl&
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
     const double reference = reference_area(mesh, particles, ci);
-    if (mesh.cell_area[c] < control.remove_fraction * reference)
+    if (crushed(mesh, points, control, particles, ci))
       remove_[c] = 1;
     else if (mesh.cell_area[c] > control.split_ratio * reference)
       split_toward_vertex_[c] = farthest_vertex(mesh, particles, ci);

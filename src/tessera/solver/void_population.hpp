@@ -4,7 +4,8 @@
 // ours to choose. At each rebuild, on the fresh mesh:
 //  - a void cell smaller than remove_fraction of its reference area is removed: void squeezed
 //    out between approaching surfaces, a bubble closed by the material, void crushed against a
-//    wall. The space goes to its neighbours; two surfaces that meet become an interface;
+//    wall (also: a void particle closer to a wall than remove_fraction of its cell's size).
+//    The space goes to its neighbours; two surfaces that meet become an interface;
 //  - a void cell larger than split_ratio times its reference area is split in two (the new
 //    particle, a copy of the old, halfway from it toward its cell's farthest vertex), so free
 //    surfaces keep their resolution as void opens behind them.
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "tessera/core/particles.hpp"
+#include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/run_control.hpp"
 
@@ -30,7 +32,12 @@ struct VoidPopulationChange {
 
 class VoidPopulation {
  public:
-  VoidPopulationChange adjust(const Mesh& mesh, const VoidControl& control, Particles& particles);
+  VoidPopulationChange adjust(const Mesh& mesh, const PointPositions& points,
+                              const VoidControl& control, Particles& particles);
+  // Whether some void cell of the (convected) mesh is already below the removal threshold:
+  // then the mesh is rebuilt now, before the closing surfaces overrun the squeezed particle.
+  bool removal_due(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
+                   const Particles& particles) const;
 
  private:
   std::vector<std::uint8_t> remove_;
