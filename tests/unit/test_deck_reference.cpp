@@ -145,6 +145,13 @@ void = false
 density = 1.0
 internal_energy = 2.5e5
 
+[void]
+motion = "paper"
+volume_error_gain = 10.0
+flow_time = 1e-6
+remove_fraction = 0.2
+split_ratio = 5.0
+
 [output]
 history_interval = 1e-8
 snapshot_interval = 1e-7
@@ -187,6 +194,9 @@ TEST(DeckReference, DeckUsingEveryOptionLoads) {
   ASSERT_EQ(problem.run.inflow.size(), 1u);
   EXPECT_EQ(problem.run.inflow[0].wall, Wall::y_max);
   EXPECT_DOUBLE_EQ(problem.run.inflow[0].speed, 100.0);
+  EXPECT_EQ(problem.run.void_control.motion, VoidMotion::paper);
+  EXPECT_DOUBLE_EQ(problem.run.void_control.remove_fraction, 0.2);
+  EXPECT_DOUBLE_EQ(problem.run.void_control.split_ratio, 5.0);
 }
 
 // A key is documented when docs/decks.md shows it as `key`, or a table as `[key]`,
