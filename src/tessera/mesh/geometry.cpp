@@ -19,6 +19,13 @@ void update_point_positions(const Particles& particles, const Mesh& mesh, PointP
   }
 }
 
+double cell_size(const Mesh& mesh, std::size_t c) {
+  double perimeter = 0.0;
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k)
+    perimeter += mesh.face_length[mesh.cell_faces[k]];
+  return 2.0 * mesh.cell_area[c] / perimeter;
+}
+
 bool update_mesh_geometry(const PointPositions& points, Mesh& mesh) {
   const auto n_vertices = static_cast<long>(mesh.n_vertices());
 #pragma omp parallel for schedule(static)

@@ -21,6 +21,10 @@ void update_point_positions(const Particles& particles, const Mesh& mesh, PointP
 // point to its right point, or a cell of non-positive area. The caller then rebuilds.
 bool update_mesh_geometry(const PointPositions& points, Mesh& mesh);
 
+// 2 V / P, twice the cell's area over its perimeter: the size of cell c (half the spacing on
+// square and hexagonal lattices, small on slivers).
+double cell_size(const Mesh& mesh, std::size_t c);
+
 // Face lengths, normals, midpoints and cell areas from the current vertex positions.
 // Returns false on a tangled face or cell, as above.
 bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh);

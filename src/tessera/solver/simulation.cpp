@@ -16,16 +16,15 @@ namespace tessera {
 
 namespace {
 
+// Void particles now, or coming in through an inflow aperture.
+bool has_void(const Particles& particles, const std::vector<InflowSpec>& inflow) {
+  return std::find(particles.is_void.begin(), particles.is_void.end(), 1) !=
+             particles.is_void.end() ||
+         std::any_of(inflow.begin(), inflow.end(), [](const InflowSpec& s) { return s.is_void; });
+}
+
 // The most a kinematic void particle moves in one step, as a fraction of its cell's size.
 constexpr double kVoidStepFraction = 0.5;
-
-// 2 V / P, the cell's size (half the spacing on square and hexagonal lattices).
-double cell_size(const Mesh& mesh, long c) {
-  double perimeter = 0.0;
-  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k)
-    perimeter += mesh.face_length[mesh.cell_faces[k]];
-  return 2.0 * mesh.cell_area[c] / perimeter;
-}
 
 }  // namespace
 
@@ -39,10 +38,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
              run.inflow),
       inflow_(run.inflow, domain) {
   for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
-  has_void_ = std::find(particles_.is_void.begin(), particles_.is_void.end(), 1) !=
-                  particles_.is_void.end() ||
-              std::any_of(run.inflow.begin(), run.inflow.end(),
-                          [](const InflowSpec& s) { return s.is_void; });
+  has_void_ = has_void(particles_, run.inflow);
   inflow_.add_layers(particles_, materials_);
   rebuild_mesh();
   for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -71,10 +67,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       void_removed_(state.void_removed),
       void_added_(state.void_added) {
   for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
-  has_void_ = std::find(particles_.is_void.begin(), particles_.is_void.end(), 1) !=
-                  particles_.is_void.end() ||
-              std::any_of(run.inflow.begin(), run.inflow.end(),
-                          [](const InflowSpec& s) { return s.is_void; });
+  has_void_ = has_void(particles_, run.inflow);
 }
 
 SimulationState Simulation::state() const {
@@ -233,7 +226,7 @@ void Simulation::move_particles(double dt) {
       double dy = 0.5 * dt * (old_v_[i] + particles_.v[i]);
       // The void has no timestep of its own: a void particle moves at most a fraction of its
       // cell's size in a step, lagging behind (and then removed) rather than jumping.
-      const double limit = kVoidStepFraction * cell_size(mesh_, i);
+      const double limit = kVoidStepFraction * cell_size(mesh_, static_cast<std::size_t>(i));
       const double distance = std::hypot(dx, dy);
       if (distance > limit) {
         dx *= limit / distance;

@@ -24,8 +24,8 @@ double reference_area(const Mesh& mesh, const Particles& particles, int c) {
 // Whether void cell c is crushed: below remove_fraction of its reference area, or its particle
 // pressed against a wall (closer to it than remove_fraction of its cell's size).
 bool crushed(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
-             const Particles& particles, int c) {
-  if (mesh.cell_area[c] < control.remove_fraction * reference_area(mesh, particles, c)) return true;
+             double reference, int c) {
+  if (mesh.cell_area[c] < control.remove_fraction * reference) return true;
   const double size = std::sqrt(mesh.cell_area[c]);
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
@@ -60,7 +60,9 @@ bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
   bool due = false;
 #pragma omp parallel for schedule(static) reduction(|| : due)
   for (long c = 0; c < n; ++c)
-    if (particles.is_void[c] && crushed(mesh, points, control, particles, static_cast<int>(c)))
+    if (particles.is_void[c] &&
+        crushed(mesh, points, control, reference_area(mesh, particles, static_cast<int>(c)),
+                static_cast<int>(c)))
       due = true;
   return due;
 }
@@ -75,7 +77,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
     const double reference = reference_area(mesh, particles, ci);
-    if (crushed(mesh, points, control, particles, ci))
+    if (crushed(mesh, points, control, reference, ci))
       remove_[c] = 1;
     else if (mesh.cell_area[c] > control.split_ratio * reference)
       split_toward_vertex_[c] = farthest_vertex(mesh, particles, ci);
