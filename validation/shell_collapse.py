@@ -72,8 +72,10 @@ def symmetry(first, last, rings=20):
     with h5py.File(first, "r") as f:
         shell = f["/fields/is_void"][...] == 0
         r_initial = np.hypot(f["/fields/x"][...], f["/fields/y"][...])[shell]
+    # Void particles come and go; the shell's particles keep their order.
     with h5py.File(last, "r") as f:
-        r = np.hypot(f["/fields/x"][...], f["/fields/y"][...])[shell]
+        shell_now = f["/fields/is_void"][...] == 0
+        r = np.hypot(f["/fields/x"][...], f["/fields/y"][...])[shell_now]
     ring = np.clip(((r_initial - 0.080) / (0.020 / rings)).astype(int), 0, rings - 1)
     relative = np.empty_like(r)
     for i in range(rings):
