@@ -147,7 +147,7 @@ TEST(VoronoiMesh, MovedVerticesFollowAffineMotionAndStillTileTheBox) {
   const Mesh before = b.mesh;
   for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = 0.5 + 0.99 * (p.x[i] - 0.5);
   update_point_positions(p, b.mesh, b.points);
-  ASSERT_TRUE(update_mesh_geometry(b.points, b.mesh));
+  ASSERT_TRUE(update_mesh_geometry(b.points, b.mesh, {}));
   double total = 0.0;
   int interior = 0;
   for (std::size_t c = 0; c < b.mesh.n_cells; ++c) {
@@ -173,7 +173,24 @@ TEST(VoronoiMesh, TangledMeshIsDetected) {
   Built b = build(p, d);
   std::swap(p.x[44], p.x[45]);  // two neighbours pass through each other
   update_point_positions(p, b.mesh, b.points);
-  EXPECT_FALSE(update_mesh_geometry(b.points, b.mesh));
+  EXPECT_FALSE(update_mesh_geometry(b.points, b.mesh, {}));
+}
+
+// Cells that carry no fluxes (the kinematic void) may tangle among themselves; a tangle that
+// reaches a face of any other cell still invalidates the mesh.
+TEST(VoronoiMesh, CellsAllowedToTangleOnlyAmongThemselves) {
+  const Domain d{0.0, 1.0, 0.0, 1.0};
+  Particles p = square_lattice(d, 10, 10, 0.0, 0);
+  Built b = build(p, d);
+  std::swap(p.x[44], p.x[45]);
+  update_point_positions(p, b.mesh, b.points);
+  std::vector<std::uint8_t> may_tangle(p.size(), 0);
+  // The faces that invert belong to 44, 45 and the cells around them: flag that block.
+  for (int row = 3; row <= 5; ++row)
+    for (int col = 3; col <= 6; ++col) may_tangle[10 * row + col] = 1;
+  EXPECT_TRUE(update_mesh_geometry(b.points, b.mesh, may_tangle));
+  may_tangle[45] = 0;  // one of the pair must now keep its geometry: the face between them inverts
+  EXPECT_FALSE(update_mesh_geometry(b.points, b.mesh, may_tangle));
 }
 
 TEST(VoronoiMesh, ParticleOutsideTheDomainIsAnError) {

@@ -340,5 +340,55 @@ TEST(Void, CrushedWedgeBetweenClosingBlocksIsRemovedAndTheMaterialsConserve) {
   EXPECT_NEAR(end.mass, start.mass, 1e-14 * start.mass);
 }
 
+// An aluminium block with a bubble of four void particles in its middle, moving at -200 m/s;
+// `into_wall`: the block starts on the wall x = 0 and is stopped by it, else it flies through
+// void. Returns the number of void particles left inside the block at t = 2 us.
+int void_left_in_block(bool into_wall) {
+  const double h = 2e-4, speed = 200.0;
+  const double x0 = into_wall ? 0.0 : 0.002;
+  VoidProblem s = block_in_void(Domain{0, 0.012, 0, 0.004}, Domain{x0, x0 + 0.006, 0, 0.004}, h,
+                                0.0, -speed);
+  Particles& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (std::abs(p.x[i] - (x0 + 0.003)) < h && std::abs(p.y[i] - 0.002) < h) {
+      p.is_void[i] = 1;
+      p.material[i] = 1;
+    }
+  RunControl run;
+  run.end_time = 1.0;
+  run.cfl = 0.3;
+  run.mesh_rebuild_every = 3;
+  run.void_control.flow_time = 4e-6;
+  Simulation sim(s.domain, aluminium_and_void(3e8), p, run);
+  const Totals start = compute_totals(sim.particles());
+  const double t_end = 2e-6;
+  while (sim.time() < t_end) sim.step(t_end - sim.time());
+  const Totals end = compute_totals(sim.particles());
+  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);
+  const Particles& q = sim.particles();
+  double left = 1e30, right = -1e30;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (!q.is_void[i]) {
+      left = std::min(left, q.x[i]);
+      right = std::max(right, q.x[i]);
+    }
+  int inside = 0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.is_void[i] && q.x[i] > left + 2 * h && q.x[i] < right - 2 * h) ++inside;
+  return inside;
+}
+
+TEST(Void, BubbleClosesWhenTheMaterialIsCompressedAndStaysOpenOtherwise) {
+  // Stopped by the wall, the block carries p = rho0 (c0 + s u) u = 3.1 GPa (stiffened-gas
+  // Hugoniot), ten times the yield stress and above the ~1 GPa that collapses a cylindrical
+  // hole in it ((Y / sqrt 3)(1 + ln(G / Y))). The wave reaches the bubble (3 mm from the wall)
+  // at ~0.55 us; the hole's faces then move in at about twice the particle velocity (400 m/s,
+  // the free-surface doubling) and close its 0.4 mm in ~0.5 us: by 2 us the bubble is gone and
+  // its void particles removed (the run's own closing time is 1.25-1.5 us). Flying freely, the
+  // block is unstressed: the bubble keeps all four particles.
+  EXPECT_EQ(void_left_in_block(true), 0);
+  EXPECT_EQ(void_left_in_block(false), 4);
+}
+
 }  // namespace
 }  // namespace tessera

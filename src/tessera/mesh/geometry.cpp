@@ -26,7 +26,8 @@ double cell_size(const Mesh& mesh, std::size_t c) {
   return 2.0 * mesh.cell_area[c] / perimeter;
 }
 
-bool update_mesh_geometry(const PointPositions& points, Mesh& mesh) {
+bool update_mesh_geometry(const PointPositions& points, Mesh& mesh,
+                          std::span<const std::uint8_t> may_tangle) {
   const auto n_vertices = static_cast<long>(mesh.n_vertices());
 #pragma omp parallel for schedule(static)
   for (long v = 0; v < n_vertices; ++v) {
@@ -43,10 +44,14 @@ bool update_mesh_geometry(const PointPositions& points, Mesh& mesh) {
     if (constraint != VertexConstraint::on_x_wall) mesh.vertex_x[v] = x;
     if (constraint != VertexConstraint::on_y_wall) mesh.vertex_y[v] = y;
   }
-  return compute_face_and_cell_geometry(points, mesh);
+  return compute_face_and_cell_geometry(points, mesh, may_tangle);
 }
 
-bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh) {
+bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
+                                    std::span<const std::uint8_t> may_tangle) {
+  const auto tangle_allowed = [&](int c) {
+    return !may_tangle.empty() && may_tangle[static_cast<std::size_t>(c)] != 0;
+  };
   const auto n_faces = static_cast<long>(mesh.n_faces());
   mesh.face_length.resize(n_faces);
   mesh.face_normal_x.resize(n_faces);
@@ -69,7 +74,8 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh) {
     const int l = mesh.face_left[f], r = mesh.face_right[f];
     const double separation =
         dy * (points.x[r] - points.x[l]) - dx * (points.y[r] - points.y[l]);
-    valid = valid && separation > 0.0;
+    const bool free_face = tangle_allowed(l) && (mesh.is_wall_face(f) || tangle_allowed(r));
+    valid = valid && (separation > 0.0 || free_face);
   }
   const auto n_cells = static_cast<long>(mesh.n_cells);
   mesh.cell_area.resize(n_cells);
@@ -86,7 +92,7 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh) {
                     (mesh.vertex_x[b] - xc) * (mesh.vertex_y[a] - yc);
     }
     mesh.cell_area[c] = 0.5 * twice_area;
-    valid = valid && twice_area > 0.0;
+    valid = valid && (twice_area > 0.0 || tangle_allowed(static_cast<int>(c)));
   }
   return valid;
 }

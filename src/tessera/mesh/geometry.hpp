@@ -2,6 +2,8 @@
 // Mesh geometry between rebuilds (NUMERICS section 4): ghost positions from their sources,
 // Voronoi vertices carried by the motion of their Delaunay triangles, and face lengths,
 // normals, midpoints and cell areas recomputed from the vertices.
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "tessera/core/particles.hpp"
@@ -19,7 +21,12 @@ void update_point_positions(const Particles& particles, const Mesh& mesh, PointP
 // Moves the vertices with their triangles and recomputes all face and cell geometry.
 // Returns false when the mesh has tangled: a face whose normal no longer points from its left
 // point to its right point, or a cell of non-positive area. The caller then rebuilds.
-bool update_mesh_geometry(const PointPositions& points, Mesh& mesh);
+// Cells flagged in may_tangle (one flag per cell, or empty for none) carry no fluxes (the
+// kinematic void): a face between two of them (or between one and its own mirror image) may
+// invert and their areas may fall to zero without tangling the mesh; every face of any other
+// cell must stay valid.
+bool update_mesh_geometry(const PointPositions& points, Mesh& mesh,
+                          std::span<const std::uint8_t> may_tangle);
 
 // 2 V / P, twice the cell's area over its perimeter: the size of cell c (half the spacing on
 // square and hexagonal lattices, small on slivers).
@@ -27,6 +34,7 @@ double cell_size(const Mesh& mesh, std::size_t c);
 
 // Face lengths, normals, midpoints and cell areas from the current vertex positions.
 // Returns false on a tangled face or cell, as above.
-bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh);
+bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
+                                    std::span<const std::uint8_t> may_tangle = {});
 
 }  // namespace tessera

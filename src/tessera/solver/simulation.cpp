@@ -103,9 +103,13 @@ void Simulation::update_signal_speed() {
 
 // The CFL step; below run.dt_min the run has stalled (a collapsing or tangling cell), and the
 // error names the particle that limits the step.
-double Simulation::stable_timestep() const {
+double Simulation::stable_timestep() {
   const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
-  const double dt = cfl_timestep(mesh_, particles_, signal_speed_, run_.cfl, void_has_step);
+  const StableStep stable = cfl_timestep(mesh_, particles_, signal_speed_, run_.cfl, void_has_step);
+  limiting_cell_ = stable.cell;
+  limiting_material_ = particles_.material[stable.cell];
+  limiting_is_void_ = particles_.is_void[stable.cell] != 0;
+  const double dt = stable.dt;
   if (dt >= run_.dt_min) return dt;
   throw PhysicsError(fmt::format(
       "step {}, t = {:.6g} s: the stable timestep {:.6g} s fell below run.dt_min = {:.6g} s; "
@@ -116,10 +120,10 @@ double Simulation::stable_timestep() const {
 // The cell that limits the step: which particle and material, void or not, where, how its
 // cell compares with its neighbours (crushed or not) and its signal and approach speeds.
 std::string Simulation::describe_step_limit() const {
-  if (signal_speed_.size() != particles_.size() || mesh_.n_cells != particles_.size())
+  if (limiting_material_ < 0 || signal_speed_.size() != particles_.size() ||
+      mesh_.n_cells != particles_.size())
     return "no cell yet";
-  const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
-  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_, void_has_step);
+  const std::size_t i = limiting_cell_;
   double neighbour_area = 0.0;
   int neighbours = 0;
   for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
@@ -142,12 +146,9 @@ std::string Simulation::describe_step_limit() const {
 }
 
 std::string Simulation::step_limiting_material() const {
-  if (signal_speed_.size() != particles_.size() || mesh_.n_cells != particles_.size())
-    return std::string();
-  const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
-  const std::size_t i = cfl_limiting_cell(mesh_, particles_, signal_speed_, void_has_step);
-  return fmt::format("{}{}", materials_[particles_.material[i]].name,
-                     particles_.is_void[i] ? " (void)" : "");
+  if (limiting_material_ < 0) return std::string();
+  return fmt::format("{}{}", materials_[limiting_material_].name,
+                     limiting_is_void_ ? " (void)" : "");
 }
 
 double Simulation::step(double max_dt) {
@@ -189,7 +190,12 @@ double Simulation::step(double max_dt) {
   bool rebuild = inflow_added || steps_since_rebuild_ >= run_.mesh_rebuild_every;
   if (!rebuild) {
     update_point_positions(particles_, mesh_, points_);
-    rebuild = !update_mesh_geometry(points_, mesh_) ||
+    // Kinematic void cells carry no fluxes: their faces with each other may invert between
+    // rebuilds (mesh/geometry.hpp); the materials' faces may not.
+    const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
+    rebuild = !update_mesh_geometry(points_, mesh_,
+                                    kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
+                                                   : std::span<const std::uint8_t>()) ||
               (has_void_ && void_population_.removal_due(mesh_, points_, run_.void_control, particles_));
   }
   if (rebuild) {
@@ -226,7 +232,8 @@ void Simulation::move_particles(double dt) {
       double dy = 0.5 * dt * (old_v_[i] + particles_.v[i]);
       // The void has no timestep of its own: a void particle moves at most a fraction of its
       // cell's size in a step, lagging behind (and then removed) rather than jumping.
-      const double limit = kVoidStepFraction * cell_size(mesh_, static_cast<std::size_t>(i));
+      const double limit =
+          kVoidStepFraction * std::max(0.0, cell_size(mesh_, static_cast<std::size_t>(i)));
       const double distance = std::hypot(dx, dy);
       if (distance > limit) {
         dx *= limit / distance;

@@ -44,10 +44,11 @@ class Simulation {
   // run.dt_min.
   double step(double max_dt);
 
-  // The cell that limits the stable step, described for a person: particle, material, void or
-  // not, where, crushed or not (an O(n) search: for reports and errors, not every step).
+  // The cell that set the last stable step, described for a person: particle, material, void
+  // or not, where, crushed or not (for reports and errors).
   std::string describe_step_limit() const;
-  // The name of the material whose cell limits the step ("void" marked), for progress lines.
+  // The name of the material whose cell limited the last step ("void" marked), for progress
+  // lines; empty before the first step.
   std::string step_limiting_material() const;
 
   // A copy of everything the next steps depend on, for a checkpoint.
@@ -74,7 +75,7 @@ class Simulation {
   void move_particles(double dt);
   void check_state() const;
   void update_signal_speed();
-  double stable_timestep() const;
+  double stable_timestep();  // also records the cell that sets it
 
   Domain domain_;
   MaterialTable materials_;
@@ -94,6 +95,9 @@ class Simulation {
   std::vector<double> old_u_, old_v_;
   std::vector<double> face_u_, face_v_;  // generator velocity at level n (particle_motion.hpp)
   std::vector<double> signal_speed_;  // longitudinal wave speed per particle
+  std::size_t limiting_cell_ = 0;     // the cell that set the last stable step,
+  int limiting_material_ = -1;        // its material (-1 before the first step)
+  bool limiting_is_void_ = false;
   double plastic_work_ = 0.0;
   double time_ = 0.0;
   double last_dt_ = 0.0;

@@ -34,40 +34,45 @@ double cell_crossing_time(const Mesh& mesh, const Particles& particles,
 
 }  // namespace
 
-double cfl_timestep(const Mesh& mesh, const Particles& particles,
-                    const std::vector<double>& signal_speed, double cfl, bool void_has_step) {
+StableStep cfl_timestep(const Mesh& mesh, const Particles& particles,
+                        const std::vector<double>& signal_speed, double cfl, bool void_has_step) {
   const auto n = static_cast<long>(mesh.n_cells);
-  double dt = std::numeric_limits<double>::infinity();
-  double dt_void = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(min : dt, dt_void)
-  for (long c = 0; c < n; ++c) {
-    const double t = cell_crossing_time(mesh, particles, signal_speed, c, void_has_step);
-    if (!void_has_step && particles.is_void[c])
-      dt_void = std::min(dt_void, t);
-    else
-      dt = std::min(dt, t);
-  }
-  // The kinematic void sets the step only when there is no material to set it.
-  return cfl * (std::isinf(dt) ? dt_void : dt);
-}
-
-std::size_t cfl_limiting_cell(const Mesh& mesh, const Particles& particles,
-                              const std::vector<double>& signal_speed, bool void_has_step) {
-  std::size_t limiting = 0;
-  double smallest = std::numeric_limits<double>::infinity();
-  const bool any_material =
-      std::find(particles.is_void.begin(), particles.is_void.end(), 0) != particles.is_void.end();
-  for (std::size_t c = 0; c < mesh.n_cells; ++c) {
-    if (!void_has_step && any_material && particles.is_void[c]) continue;
-    const double t =
-        cell_crossing_time(mesh, particles, signal_speed, static_cast<long>(c), void_has_step);
-    if (!(t >= smallest)) {  // also takes a NaN, the worst of all
-      limiting = c;
-      smallest = t;
-      if (std::isnan(t)) break;
+  // The smallest crossing time over material cells and over void cells, each with its cell
+  // (the lowest index among equals, whatever the thread count; a NaN wins: the worst of all).
+  struct Smallest {
+    double time = std::numeric_limits<double>::infinity();
+    long cell = -1;
+    void take(double t, long c) {
+      const bool better = std::isnan(t) ? !std::isnan(time) || c < cell
+                                        : !std::isnan(time) && (t < time || (t == time && c < cell));
+      if (cell < 0 || better) {
+        time = t;
+        cell = c;
+      }
+    }
+  };
+  Smallest material, void_cells;
+#pragma omp parallel
+  {
+    Smallest my_material, my_void;
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < n; ++c) {
+      const double t = cell_crossing_time(mesh, particles, signal_speed, c, void_has_step);
+      if (!void_has_step && particles.is_void[c])
+        my_void.take(t, c);
+      else
+        my_material.take(t, c);
+    }
+#pragma omp critical(tessera_cfl_timestep)
+    {
+      if (my_material.cell >= 0) material.take(my_material.time, my_material.cell);
+      if (my_void.cell >= 0) void_cells.take(my_void.time, my_void.cell);
     }
   }
-  return limiting;
+  // The kinematic void sets the step only when there is no material to set it.
+  const bool material_sets_it = material.cell >= 0 && !std::isinf(material.time);
+  const Smallest& limit = material_sets_it || void_cells.cell < 0 ? material : void_cells;
+  return StableStep{cfl * limit.time, static_cast<std::size_t>(std::max(limit.cell, 0L))};
 }
 
 }  // namespace tessera

@@ -20,11 +20,11 @@ namespace tessera {
 // step comes from the materials alone. Only when there is no material at all do the void
 // cells set it, by the relative normal velocity of their neighbours (no cell crossed in one
 // step).
-double cfl_timestep(const Mesh& mesh, const Particles& particles,
-                    const std::vector<double>& signal_speed, double cfl, bool void_has_step);
-
-// The cell whose CFL step is the smallest (the lowest index among equals).
-std::size_t cfl_limiting_cell(const Mesh& mesh, const Particles& particles,
-                              const std::vector<double>& signal_speed, bool void_has_step);
+struct StableStep {
+  double dt;         // CFL times the smallest crossing time
+  std::size_t cell;  // the cell that sets it (the lowest index among equals)
+};
+StableStep cfl_timestep(const Mesh& mesh, const Particles& particles,
+                        const std::vector<double>& signal_speed, double cfl, bool void_has_step);
 
 }  // namespace tessera

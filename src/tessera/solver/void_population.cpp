@@ -21,20 +21,36 @@ double reference_area(const Mesh& mesh, const Particles& particles, int c) {
   return material_neighbours > 0 ? material_area / material_neighbours : particles.volume(c);
 }
 
-// Whether void cell c is crushed: below remove_fraction of its reference area, or its particle
-// pressed against a wall (closer to it than remove_fraction of its cell's size).
-bool crushed(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
-             double reference, int c) {
-  if (mesh.cell_area[c] < control.remove_fraction * reference) return true;
+// Whether void cell c is crushed: below fraction of its reference area, or its particle
+// pressed against a wall (closer to it than fraction of its cell's size).
+bool crushed(const Mesh& mesh, const PointPositions& points, double fraction, double reference,
+             int c) {
+  if (mesh.cell_area[c] < fraction * reference) return true;
   const double size = std::sqrt(mesh.cell_area[c]);
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
     if (!mesh.is_wall_face(f)) continue;
     const int g = mesh.face_right[f];
     const double distance = 0.5 * std::hypot(points.x[g] - points.x[c], points.y[g] - points.y[c]);
-    if (distance < control.remove_fraction * size) return true;
+    if (distance < fraction * size) return true;
   }
   return false;
+}
+
+// Whether void cell c is a bubble that the material has closed: every neighbour is material,
+// and their own volumes m / rho would fill their cells and the bubble (A_c + sum A_nb <=
+// sum m_nb / rho_nb). Removing it then lowers their volumetric error (eq. 46).
+bool closed_bubble(const Mesh& mesh, const Particles& particles, int c) {
+  double geometric = mesh.cell_area[c], thermodynamic = 0.0;
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+    const int f = mesh.cell_faces[k];
+    if (mesh.is_wall_face(f)) return false;
+    const int nb = mesh.neighbour(f, c);
+    if (particles.is_void[nb]) return false;
+    geometric += mesh.cell_area[nb];
+    thermodynamic += particles.volume(nb);
+  }
+  return geometric <= thermodynamic;
 }
 
 // The vertex of cell c farthest from its particle.
@@ -61,8 +77,8 @@ bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
 #pragma omp parallel for schedule(static) reduction(|| : due)
   for (long c = 0; c < n; ++c)
     if (particles.is_void[c] &&
-        crushed(mesh, points, control, reference_area(mesh, particles, static_cast<int>(c)),
-                static_cast<int>(c)))
+        crushed(mesh, points, kForcedRemovalShare * control.remove_fraction,
+                reference_area(mesh, particles, static_cast<int>(c)), static_cast<int>(c)))
       due = true;
   return due;
 }
@@ -77,7 +93,8 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
     const double reference = reference_area(mesh, particles, ci);
-    if (crushed(mesh, points, control, reference, ci))
+    if (crushed(mesh, points, control.remove_fraction, reference, ci) ||
+        closed_bubble(mesh, particles, ci))
       remove_[c] = 1;
     else if (mesh.cell_area[c] > control.split_ratio * reference)
       split_toward_vertex_[c] = farthest_vertex(mesh, particles, ci);

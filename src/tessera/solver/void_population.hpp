@@ -3,9 +3,12 @@
 // particles only keep the mesh whole around free surfaces (section 3.5), so their number is
 // ours to choose. At each rebuild, on the fresh mesh:
 //  - a void cell smaller than remove_fraction of its reference area is removed: void squeezed
-//    out between approaching surfaces, a bubble closed by the material, void crushed against a
-//    wall (also: a void particle closer to a wall than remove_fraction of its cell's size).
-//    The space goes to its neighbours; two surfaces that meet become an interface;
+//    out between approaching surfaces, void crushed against a wall (also: a void particle
+//    closer to a wall than remove_fraction of its cell's size). The space goes to its
+//    neighbours; two surfaces that meet become an interface;
+//  - a bubble (a void cell whose neighbours are all material) is removed once the material
+//    has closed it: when the material neighbours' own volumes m / rho would fill their cells
+//    and the bubble, so that removing it lowers their volumetric error;
 //  - a void cell larger than split_ratio times its reference area is split in two (the new
 //    particle, a copy of the old, halfway from it toward its cell's farthest vertex), so free
 //    surfaces keep their resolution as void opens behind them.
@@ -34,8 +37,11 @@ class VoidPopulation {
  public:
   VoidPopulationChange adjust(const Mesh& mesh, const PointPositions& points,
                               const VoidControl& control, Particles& particles);
-  // Whether some void cell of the (convected) mesh is already below the removal threshold:
-  // then the mesh is rebuilt now, before the closing surfaces overrun the squeezed particle.
+  // Whether some void cell of the (convected) mesh is already below kForcedRemovalShare of the
+  // removal threshold: then the mesh is rebuilt now, before the closing surfaces overrun the
+  // squeezed particle. Cells between the two thresholds wait for the next scheduled rebuild,
+  // so that a surface sweeping through void does not force a rebuild at every step.
+  static constexpr double kForcedRemovalShare = 0.5;
   bool removal_due(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
                    const Particles& particles) const;
 
