@@ -15,6 +15,7 @@
 
 #include "tessera/core/error.hpp"
 #include "tessera/io/csv_export.hpp"
+#include "tessera/io/history_columns.hpp"
 #include "tessera/io/render_snapshot.hpp"
 #include "tessera/io/run_driver.hpp"
 #include "tessera/io/snapshot.hpp"
@@ -64,6 +65,7 @@ int run_command(const std::string& deck, const std::string& output,
 
 int check_command(const std::string& deck, const std::vector<std::string>& sets) {
   const Problem problem = load_deck(deck, sets);
+  HistoryColumns(problem.materials, problem.particles, problem.run.inflow);  // names fit a CSV
   std::map<int, std::size_t> per_material;
   for (int m : problem.particles.material) ++per_material[m];
   std::cout << fmt::format("{}: valid, {} particles\n", deck, problem.particles.size());

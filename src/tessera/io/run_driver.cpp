@@ -14,6 +14,7 @@
 #include "tessera/diagnostics/volume_error.hpp"
 #include "tessera/io/checkpoint.hpp"
 #include "tessera/io/history.hpp"
+#include "tessera/io/history_columns.hpp"
 #include "tessera/io/png_render.hpp"
 #include "tessera/io/probes.hpp"
 #include "tessera/io/progress_report.hpp"
@@ -31,9 +32,6 @@ using Clock = std::chrono::steady_clock;
 // Times closer than this fraction of the end time count as equal (output landing).
 constexpr double kTimeTolerance = 1e-12;
 constexpr double kNever = std::numeric_limits<double>::infinity();
-
-// Columns after the conserved totals.
-const std::vector<std::string> kHistoryExtras = {"plastic_work", "max_volume_error_surface"};
 
 fs::path snapshot_path(const fs::path& directory, std::size_t number) {
   return directory / fmt::format("snapshot_{:05d}.h5", number);
@@ -74,6 +72,7 @@ std::unique_ptr<Simulation> start_simulation(const Problem& problem,
 RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
                        std::ostream& progress_stream, const RunOptions& options) {
   const auto started = Clock::now();
+  HistoryColumns columns(problem.materials, problem.particles, problem.run.inflow);
   std::error_code ec;
   std::filesystem::create_directories(output_directory, ec);
   if (ec)
@@ -91,19 +90,22 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
   const OutputControl& output = problem.output;
 
   const fs::path history_path = output_directory / "history.csv";
-  auto history = restart ? std::make_unique<HistoryWriter>(history_path, kHistoryExtras,
+  auto history = restart ? std::make_unique<HistoryWriter>(history_path, columns.names(),
                                                            progress.history_bytes)
-                         : std::make_unique<HistoryWriter>(history_path, kHistoryExtras);
+                         : std::make_unique<HistoryWriter>(history_path, columns.names());
   ProbeRecorder probes(output_directory / "probes.csv", output.probes, problem.particles,
                        restart ? std::optional(progress.probe_bytes) : std::nullopt);
+  HistoryRow row;  // its columns are made once; each row only sets their values
   auto write_history = [&] {
     const double volume_error = largest_surface_volume_error(sim.mesh(), sim.particles());
     progress.largest_surface_volume_error =
         std::max(progress.largest_surface_volume_error, volume_error);
-    history->write(HistoryRow{sim.step_count(), sim.time(), sim.last_dt(),
-                              compute_totals(sim.particles()),
-                              {{"plastic_work", sim.plastic_work()},
-                               {"max_volume_error_surface", volume_error}}});
+    row.step = sim.step_count();
+    row.time = sim.time();
+    row.dt = sim.last_dt();
+    row.totals = compute_totals(sim.particles());
+    columns.fill(row, sim.particles(), sim.plastic_work(), volume_error);
+    history->write(row);
     probes.write(sim.time(), sim.particles());
   };
   SnapshotSeries series(output_directory / "snapshots.xdmf");
