@@ -1,16 +1,22 @@
 #!/usr/bin/python3
 """Plots of a Tessera run's CSV outputs (docs/outputs.md), with Debian's python3-matplotlib.
 
-  scripts/plot.py energy out/demo/history.csv -o energy.png
+  scripts/plot.py energy out/demo/history.csv -o energy.png [--curve COLUMN ...]
       kinetic, internal and total energy against time, and the plastic work when the run did
-      any (the paper's Figs. 3 and 7);
+      any (the paper's Figs. 3 and 7); --curve draws the named history columns instead, e.g.
+      kinetic_energy_projectile (the per-material energies of Fig. 7);
   scripts/plot.py probes out/demo/probes.csv --field pressure -o pressure.png [--probe NAME ...]
       one field of every probe (or of the named ones) against time (Fig. 9).
+
+Both take several files, one per run, to overlay the runs in one figure (e.g. the
+resolutions of Fig. 7a): each curve keeps its colour and each run has its own line style,
+named by --label (one per file, in order; default: the file's folder name).
 
 Exit status 0 on success, 2 for a missing or malformed file or an unknown field or probe.
 """
 import argparse
 import csv
+import pathlib
 import sys
 
 import matplotlib
@@ -30,6 +36,9 @@ FIELD_UNITS = {
 
 ENERGY_CURVES = [("kinetic_energy", "kinetic"), ("internal_energy", "internal"),
                  ("total_energy", "total"), ("plastic_work", "plastic work")]
+
+# One line style per overlaid run, in order; after the last they repeat, thinner.
+RUN_STYLES = ["-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3))]
 
 
 class InputError(Exception):
@@ -64,13 +73,13 @@ def numbers(path, columns, name):
         raise InputError(f"{path}: column '{name}': {e}")
 
 
-def time_axis(seconds):
-    """Times in the unit that suits their range, and the axis label."""
+def time_scale(seconds):
+    """The unit that suits the times' range, as (seconds per unit, axis label)."""
     largest = np.nanmax(np.abs(seconds)) if seconds.size else 0.0
     for scale, unit in ((1.0, "s"), (1e-3, "ms"), (1e-6, "µs")):
         if largest >= scale or scale == 1e-6:
-            return seconds / scale, f"time [{unit}]"
-    return seconds, "time [s]"
+            return scale, f"time [{unit}]"
+    return 1.0, "time [s]"
 
 
 def save(figure, path):
@@ -81,46 +90,94 @@ def save(figure, path):
         raise InputError(f"cannot write {path}: {e.strerror}")
 
 
+def run_labels(paths, labels):
+    """One legend label per file: --label's, or each file's folder name."""
+    if labels and len(labels) != len(paths):
+        raise InputError(f"{len(labels)} --label for {len(paths)} files: give one per file, in order")
+    if labels:
+        return labels
+    return [pathlib.Path(p).resolve().parent.name or str(p) for p in paths]
+
+
+def run_style(k, runs):
+    """The line style and width of the k-th of `runs` overlaid runs."""
+    if runs == 1:
+        return {"linestyle": "-"}
+    return {"linestyle": RUN_STYLES[k % len(RUN_STYLES)],
+            "linewidth": 1.6 if k < len(RUN_STYLES) else 0.9}
+
+
+def curve_label(label, name, runs):
+    return name if runs == 1 else f"{name} ({label})"
+
+
+def energy_curves(path, columns, chosen):
+    """The (column, legend) pairs to draw from one history file."""
+    if chosen:
+        for name in chosen:
+            if name not in columns:
+                raise InputError(f"{path} has no column '{name}' (columns: {', '.join(columns)})")
+        return [(name, name) for name in chosen]
+    return [(name, legend) for name, legend in ENERGY_CURVES
+            if name != "plastic_work" or (name in columns and np.any(numbers(path, columns, name)))]
+
+
 def plot_energy(args):
-    columns = read_columns(args.history)
-    time, label = time_axis(numbers(args.history, columns, "time"))
-    figure, axes = plt.subplots(figsize=(7, 4.5))
-    for name, legend in ENERGY_CURVES:
-        if name == "plastic_work" and (name not in columns or
-                                       not np.any(numbers(args.history, columns, name))):
-            continue
-        axes.plot(time, numbers(args.history, columns, name), label=legend)
-    axes.set_xlabel(label)
+    labels = run_labels(args.history, args.label)
+    runs = [read_columns(path) for path in args.history]
+    scale, time_label = time_scale(
+        np.concatenate([numbers(p, c, "time") for p, c in zip(args.history, runs)]))
+    figure, axes = plt.subplots(figsize=(8, 5) if len(runs) > 1 else (7, 4.5))
+    colours = {}
+    for k, (path, columns, label) in enumerate(zip(args.history, runs, labels)):
+        time = numbers(path, columns, "time") / scale
+        for name, legend in energy_curves(path, columns, args.curve):
+            colour = colours.setdefault(name, f"C{len(colours) % 10}")
+            axes.plot(time, numbers(path, columns, name), color=colour,
+                      label=curve_label(label, legend, len(runs)), **run_style(k, len(runs)))
+    axes.set_xlabel(time_label)
     axes.set_ylabel("energy [J/m]")
     axes.set_title(args.title or "energy")
     axes.grid(True, alpha=0.3)
-    axes.legend()
+    axes.legend(fontsize="small" if len(runs) > 1 else None, ncol=2 if len(runs) > 2 else 1)
     save(figure, args.output)
 
 
-def plot_probes(args):
-    columns = read_columns(args.probes)
-    if args.field not in columns or args.field in ("time", "probe"):
+def probe_names(path, columns, field, chosen):
+    """The probes to draw from one probes file; checks the field and the chosen names."""
+    if field not in columns or field in ("time", "probe"):
         fields = [c for c in columns if c not in ("time", "probe")]
-        raise InputError(f"{args.probes} has no field '{args.field}' (fields: {', '.join(fields)})")
+        raise InputError(f"{path} has no field '{field}' (fields: {', '.join(fields)})")
     names = list(dict.fromkeys(columns["probe"]))
-    chosen = args.probe or names
-    for name in chosen:
+    for name in chosen or []:
         if name not in names:
-            raise InputError(f"{args.probes} has no probe '{name}' (probes: {', '.join(names)})")
-    time, label = time_axis(numbers(args.probes, columns, "time"))
-    values = numbers(args.probes, columns, args.field)
-    probe = np.array(columns["probe"])
-    figure, axes = plt.subplots(figsize=(7, 4.5))
-    for name in chosen:
-        rows = (probe == name) & ~np.isnan(values)
-        if np.any(rows):
-            axes.plot(time[rows], values[rows], label=name)
-    axes.set_xlabel(label)
+            raise InputError(f"{path} has no probe '{name}' (probes: {', '.join(names)})")
+    return chosen or names
+
+
+def plot_probes(args):
+    labels = run_labels(args.probes, args.label)
+    runs = [read_columns(path) for path in args.probes]
+    chosen = [probe_names(p, c, args.field, args.probe) for p, c in zip(args.probes, runs)]
+    scale, time_label = time_scale(
+        np.concatenate([numbers(p, c, "time") for p, c in zip(args.probes, runs)]))
+    figure, axes = plt.subplots(figsize=(8, 5) if len(runs) > 1 else (7, 4.5))
+    colours = {}
+    for k, (path, columns, label, names) in enumerate(zip(args.probes, runs, labels, chosen)):
+        time = numbers(path, columns, "time") / scale
+        values = numbers(path, columns, args.field)
+        probe = np.array(columns["probe"])
+        for name in names:
+            rows = (probe == name) & ~np.isnan(values)
+            if np.any(rows):
+                colour = colours.setdefault(name, f"C{len(colours) % 10}")
+                axes.plot(time[rows], values[rows], color=colour,
+                          label=curve_label(label, name, len(runs)), **run_style(k, len(runs)))
+    axes.set_xlabel(time_label)
     axes.set_ylabel(f"{args.field} [{FIELD_UNITS.get(args.field, '?')}]")
     axes.set_title(args.title or f"{args.field} at the probes")
     axes.grid(True, alpha=0.3)
-    axes.legend()
+    axes.legend(fontsize="small" if len(runs) > 1 else None, ncol=2 if len(runs) > 2 else 1)
     save(figure, args.output)
 
 
@@ -128,12 +185,16 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
     energy = commands.add_parser("energy", help="energy histories from history.csv")
-    energy.add_argument("history", help="a run's history.csv")
+    energy.add_argument("history", nargs="+", help="a run's history.csv (several: overlaid)")
+    energy.add_argument("--curve", action="append",
+                        help="draw this history column (repeatable; default: the totals)")
+    energy.add_argument("--label", action="append", help="the runs' legend names, one per file")
     energy.add_argument("-o", "--output", required=True, help="the PNG to write")
     energy.add_argument("--title", help="the plot's title")
     energy.set_defaults(plot=plot_energy)
     probes = commands.add_parser("probes", help="probe histories from probes.csv")
-    probes.add_argument("probes", help="a run's probes.csv")
+    probes.add_argument("probes", nargs="+", help="a run's probes.csv (several: overlaid)")
+    probes.add_argument("--label", action="append", help="the runs' legend names, one per file")
     probes.add_argument("--field", required=True, help="the field to plot, e.g. pressure")
     probes.add_argument("--probe", action="append", help="plot only this probe (repeatable)")
     probes.add_argument("-o", "--output", required=True, help="the PNG to write")

@@ -1,4 +1,5 @@
-// scripts/plot.py: energy and probe histories from the CSV files a run writes.
+// scripts/plot.py: energy and probe histories from the CSV files a run writes, one run or several
+// overlaid.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -82,6 +83,38 @@ TEST_F(PlotScript, UnknownFieldProbeOrFileIsStatusTwo) {
   EXPECT_EQ(plot("energy " + (dir_ / "missing.csv").string() + " -o " + (dir_ / "c.png").string()),
             2);
   for (const char* png : {"a.png", "b.png", "c.png"}) EXPECT_FALSE(fs::exists(dir_ / png)) << png;
+}
+
+// Several runs in one figure (issue 9: the resolutions of Figs. 7a and 9 overlaid): one file
+// per run, labelled, and the per-material history columns chosen with --curve.
+TEST_F(PlotScript, SeveralRunsOverlaidInOneFigure) {
+  std::ofstream(dir_ / "coarse.csv") << kHistory;
+  std::ofstream(dir_ / "fine.csv") << kHistory;
+  std::ofstream(dir_ / "p1.csv") << kProbes;
+  std::ofstream(dir_ / "p2.csv") << kProbes;
+  const std::string histories = (dir_ / "coarse.csv").string() + " " + (dir_ / "fine.csv").string();
+  ASSERT_EQ(plot("energy " + histories + " --label 4800 --label 19200 --curve kinetic_energy "
+                 "--curve plastic_work -o " + (dir_ / "e.png").string()),
+            0);
+  EXPECT_TRUE(is_png(dir_ / "e.png"));
+  ASSERT_EQ(plot("energy " + histories + " -o " + (dir_ / "d.png").string()), 0);  // default labels
+  EXPECT_TRUE(is_png(dir_ / "d.png"));
+  ASSERT_EQ(plot("probes " + (dir_ / "p1.csv").string() + " " + (dir_ / "p2.csv").string() +
+                 " --field pressure --label a --label b -o " + (dir_ / "p.png").string()),
+            0);
+  EXPECT_TRUE(is_png(dir_ / "p.png"));
+}
+
+TEST_F(PlotScript, OverlayWithTheWrongLabelsOrAMissingCurveIsStatusTwo) {
+  std::ofstream(dir_ / "a.csv") << kHistory;
+  std::ofstream(dir_ / "b.csv") << kHistory;
+  const std::string histories = (dir_ / "a.csv").string() + " " + (dir_ / "b.csv").string();
+  EXPECT_EQ(plot("energy " + histories + " --label one -o " + (dir_ / "x.png").string()), 2);
+  EXPECT_EQ(plot("energy " + histories + " --curve kinetic_energy_target -o " +
+                 (dir_ / "y.png").string()),
+            2);
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "y.png"));
 }
 
 }  // namespace
