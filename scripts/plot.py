@@ -82,8 +82,9 @@ def time_scale(seconds):
     return 1.0, "time [s]"
 
 
-def save(figure, path):
-    figure.tight_layout()
+def save(figure, path, legend_beside=False):
+    # Legends beside the axes (overlaid runs) get the figure's right quarter.
+    figure.tight_layout(rect=(0, 0, 0.74, 1) if legend_beside else None)
     try:
         figure.savefig(path, dpi=120)
     except OSError as e:
@@ -107,8 +108,21 @@ def run_style(k, runs):
             "linewidth": 1.6 if k < len(RUN_STYLES) else 0.9}
 
 
-def curve_label(label, name, runs):
-    return name if runs == 1 else f"{name} ({label})"
+def add_legends(axes, colours, labels):
+    """One run: a legend of its curves. Several: the curves by colour, the runs by line style,
+    beside the axes, so that the lines stay visible."""
+    if len(labels) == 1:
+        axes.legend()
+        return
+    from matplotlib.lines import Line2D
+    curves = [Line2D([], [], color=c, label=name) for name, c in colours.items()]
+    runs = [Line2D([], [], color="black", label=label, **run_style(k, len(labels)))
+            for k, label in enumerate(labels)]
+    first = axes.legend(handles=curves, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                        fontsize="small", title="curve")
+    axes.add_artist(first)
+    axes.legend(handles=runs, loc="lower left", bbox_to_anchor=(1.02, 0.0), fontsize="small",
+                title="run")
 
 
 def energy_curves(path, columns, chosen):
@@ -127,20 +141,20 @@ def plot_energy(args):
     runs = [read_columns(path) for path in args.history]
     scale, time_label = time_scale(
         np.concatenate([numbers(p, c, "time") for p, c in zip(args.history, runs)]))
-    figure, axes = plt.subplots(figsize=(8, 5) if len(runs) > 1 else (7, 4.5))
+    figure, axes = plt.subplots(figsize=(10, 5) if len(runs) > 1 else (7, 4.5))
     colours = {}
     for k, (path, columns, label) in enumerate(zip(args.history, runs, labels)):
         time = numbers(path, columns, "time") / scale
         for name, legend in energy_curves(path, columns, args.curve):
-            colour = colours.setdefault(name, f"C{len(colours) % 10}")
-            axes.plot(time, numbers(path, columns, name), color=colour,
-                      label=curve_label(label, legend, len(runs)), **run_style(k, len(runs)))
+            colour = colours.setdefault(legend, f"C{len(colours) % 10}")
+            axes.plot(time, numbers(path, columns, name), color=colour, label=legend,
+                      **run_style(k, len(runs)))
     axes.set_xlabel(time_label)
     axes.set_ylabel("energy [J/m]")
     axes.set_title(args.title or "energy")
     axes.grid(True, alpha=0.3)
-    axes.legend(fontsize="small" if len(runs) > 1 else None, ncol=2 if len(runs) > 2 else 1)
-    save(figure, args.output)
+    add_legends(axes, colours, labels)
+    save(figure, args.output, legend_beside=len(labels) > 1)
 
 
 def probe_names(path, columns, field, chosen):
@@ -161,7 +175,7 @@ def plot_probes(args):
     chosen = [probe_names(p, c, args.field, args.probe) for p, c in zip(args.probes, runs)]
     scale, time_label = time_scale(
         np.concatenate([numbers(p, c, "time") for p, c in zip(args.probes, runs)]))
-    figure, axes = plt.subplots(figsize=(8, 5) if len(runs) > 1 else (7, 4.5))
+    figure, axes = plt.subplots(figsize=(10, 5) if len(runs) > 1 else (7, 4.5))
     colours = {}
     for k, (path, columns, label, names) in enumerate(zip(args.probes, runs, labels, chosen)):
         time = numbers(path, columns, "time") / scale
@@ -171,14 +185,14 @@ def plot_probes(args):
             rows = (probe == name) & ~np.isnan(values)
             if np.any(rows):
                 colour = colours.setdefault(name, f"C{len(colours) % 10}")
-                axes.plot(time[rows], values[rows], color=colour,
-                          label=curve_label(label, name, len(runs)), **run_style(k, len(runs)))
+                axes.plot(time[rows], values[rows], color=colour, label=name,
+                          **run_style(k, len(runs)))
     axes.set_xlabel(time_label)
     axes.set_ylabel(f"{args.field} [{FIELD_UNITS.get(args.field, '?')}]")
     axes.set_title(args.title or f"{args.field} at the probes")
     axes.grid(True, alpha=0.3)
-    axes.legend(fontsize="small" if len(runs) > 1 else None, ncol=2 if len(runs) > 2 else 1)
-    save(figure, args.output)
+    add_legends(axes, colours, labels)
+    save(figure, args.output, legend_beside=len(labels) > 1)
 
 
 def main():

@@ -40,6 +40,7 @@ N_REGIONS = 3                    # the deck's void, target and projectile: one l
 IE_MIN_WINDOW_US = (0.8, 2.0)    # where to look for Fig. 7a's minimum (the paper: ~1.35 us)
 FIG9_FIELDS = ["u", "pressure", "density", "stress_xx"]
 FIG8_TIMES_US = [2.0, 3.0]
+MAX_ORDER = 20.0                 # an observed order past this is no convergence at all
 ENERGY_COLUMNS = ["kinetic_energy_projectile", "internal_energy_projectile",
                   "kinetic_energy_target", "internal_energy_target", "total_energy"]
 
@@ -119,21 +120,30 @@ def internal_energy_minimum(history):
 
 
 def observed_order(h, f):
-    """Observed order of convergence from three solutions f at spacings h (fine to coarse),
-    for any refinement ratios (Roache's GCI procedure, fixed-point form). None when the
-    changes do not converge monotonically."""
+    """Observed order p of convergence from three solutions f at spacings h (fine to coarse),
+    for any refinement ratios: f = f_exact + C h^p through the three gives
+    e32 / e21 = r21^p (r32^p - 1) / (r21^p - 1), with e21 = f2 - f1, e32 = f3 - f2 and
+    r21 = h2 / h1, r32 = h3 / h2 (the equation of Roache's GCI), solved by bisection. None when
+    the changes are not monotone or no order up to MAX_ORDER fits."""
     e21, e32 = f[1] - f[0], f[2] - f[1]
     if e21 == 0 or e32 == 0 or e32 / e21 < 0:
         return None
     r21, r32 = h[1] / h[0], h[2] / h[1]
-    p = abs(math.log(abs(e32 / e21))) / math.log(r21)
-    for _ in range(100):
-        q = math.log((r21 ** p - 1) / (r32 ** p - 1)) if p > 0 else 0.0
-        p_new = abs(math.log(abs(e32 / e21)) + q) / math.log(r21)
-        if abs(p_new - p) < 1e-10:
-            break
-        p = p_new
-    return p
+    target = e32 / e21
+
+    def mismatch(p):
+        return r21 ** p * (r32 ** p - 1) / (r21 ** p - 1) - target
+
+    low, high = 1e-6, MAX_ORDER
+    if mismatch(low) > 0 or mismatch(high) < 0:
+        return None
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        if mismatch(middle) < 0:
+            low = middle
+        else:
+            high = middle
+    return 0.5 * (low + high)
 
 
 def wall_seconds(out):
@@ -260,7 +270,7 @@ def print_convergence(paper, runs, minima):
         p = observed_order([m[0] for m in triple], [m[1] for m in triple])
         names = " / ".join(str(runs[k + j][0]["particles"]) for j in range(3))
         print(f"  observed order from the minimum, {names}: "
-              f"{'not monotone' if p is None else f'{p:.2f}'} (paper's GCI: never below "
+              f"{'none (not monotone, or no order fits)' if p is None else f'{p:.2f}'} (paper's GCI: never below "
               f"{paper['results']['observed_order_min_gci']})")
 
 
