@@ -265,6 +265,12 @@ def print_convergence(paper, runs, minima):
               f"first order); observed order {math.log2(abs(ratio)) if ratio else float('nan'):.2f}")
         change = abs(f[2] - f[1]) / abs(f[2]) * 100
         print(f"  19,200 -> 76,800 change of the minimum: {change:.2f} %")
+    if len(runs) >= 2:
+        fine, next_fine = minima[-1][1], minima[-2][1]
+        print(f"  change of the minimum between the two finest runs "
+              f"({runs[-2][0]['particles']} -> {runs[-1][0]['particles']}): "
+              f"{abs(fine - next_fine) / abs(fine) * 100:.2f} % (paper: energy levels of the two "
+              f"finest typically within {paper['results']['finest_two_change_pct']} %)")
     for k in range(len(runs) - 2):
         triple = [minima[k + 2], minima[k + 1], minima[k]]  # fine to coarse
         p = observed_order([m[0] for m in triple], [m[1] for m in triple])
