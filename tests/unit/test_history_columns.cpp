@@ -138,8 +138,6 @@ reference_density = 2785.0
 bulk_sound_speed = 5328.0
 gruneisen_gamma = 2.0
 hugoniot_slope = 1.338
-[void]
-flow_time = 0.3e-6
 [[region]]
 material = "void"
 void = true

@@ -141,9 +141,12 @@ TEST(InflowAperture, VoidInflowLeavesABlockAtRest) {
     sim.step(end - sim.time());
     ASSERT_NEAR(total_cell_area(sim), d.area(), 1e-12 * d.area()) << "t = " << sim.time();
   }
-  // 500 m/s x 20 us = 10 spacings: a layer of 20 every 2 us from t = 2 us.
-  EXPECT_GE(sim.particles().size() - start, 9u * 20u);
-  EXPECT_LE(sim.particles().size() - start, 10u * 20u);
+  // 500 m/s x 20 us = 10 spacings: a layer of 20 every 2 us from t = 2 us (void squeezed
+  // against the block is removed and void split elsewhere: count what the aperture let in).
+  const long admitted = static_cast<long>(sim.particles().size() - start) + sim.void_removed() -
+                        sim.void_added();
+  EXPECT_GE(admitted, 9 * 20);
+  EXPECT_LE(admitted, 10 * 20);
   double fastest = 0.0;
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i)

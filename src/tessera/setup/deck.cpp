@@ -87,8 +87,17 @@ VoidControl read_void(TableReader table) {
   control.motion = table.get_string_choice("motion", "kinematic", kVoidMotions) == "paper"
                        ? VoidMotion::paper
                        : VoidMotion::kinematic;
-  control.gain = table.get_number("volume_error_gain", control.gain, Range::at_least(0));
-  control.flow_time = table.require_number("flow_time", Range::greater_than(0));
+  if (control.motion == VoidMotion::paper) {
+    control.gain = table.get_number("volume_error_gain", control.gain, Range::at_least(0));
+    control.flow_time = table.require_number("flow_time", Range::greater_than(0));
+  } else {
+    // The kinematic void corrects the volumetric error itself, each step (void_motion.hpp).
+    for (const std::string_view key : {"volume_error_gain", "flow_time"})
+      if (table.has(key))
+        table.fail(key, "applies to [void] motion = \"paper\" only: the kinematic void (the "
+                        "default) corrects the surface cells' volumetric error itself every "
+                        "step; remove the key, or set motion = \"paper\"");
+  }
   control.remove_fraction =
       table.get_number("remove_fraction", control.remove_fraction, Range::closed(0, 0.5));
   control.split_ratio = table.get_number("split_ratio", control.split_ratio, Range::at_least(2));
@@ -122,11 +131,8 @@ Problem load_deck(const std::filesystem::path& deck, const std::vector<std::stri
   problem.materials = read_materials(root);
   add_region_particles(root, problem.materials, problem.domain, problem.particles);
   problem.run.inflow = read_inflows(root, problem.materials, problem.domain);
-  const bool has_void = std::any_of(problem.particles.is_void.begin(), problem.particles.is_void.end(),
-                                    [](std::uint8_t v) { return v != 0; });
-  const bool void_inflow = std::any_of(problem.run.inflow.begin(), problem.run.inflow.end(),
-                                       [](const InflowSpec& inflow) { return inflow.is_void; });
-  if (has_void || void_inflow || root.has("void")) problem.run.void_control = read_void(root.require_table("void"));
+  // [void] is optional: the kinematic void needs no settings (docs/decks.md).
+  if (auto void_table = root.get_table("void")) problem.run.void_control = read_void(*void_table);
   if (auto output = root.get_table("output")) problem.output = read_output(*output);
   problem.output.probes = read_probes(root, document, source, problem.domain);
   root.reject_unknown_keys();

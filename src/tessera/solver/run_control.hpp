@@ -16,8 +16,9 @@ enum class VoidMotion {
 };
 
 // The void: its motion, the control of the volumetric error of material cells at free
-// surfaces (eq. 48: the void moves toward the material faster by H V_ERR, H = gain x (cell
-// size) / flow_time), and how many void particles there are.
+// surfaces with motion = paper (eq. 48: the void moves toward the material faster by H V_ERR,
+// H = gain x (cell size) / flow_time; the kinematic void needs neither), and how many void
+// particles there are.
 struct VoidControl {
   VoidMotion motion = VoidMotion::kinematic;
   double gain = 20.0;       // C of eq. (48); the paper used 20 (eq. 49)

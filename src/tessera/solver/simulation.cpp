@@ -177,7 +177,7 @@ double Simulation::step(double max_dt) {
   }
   update_equation_of_state(particles_, materials_);
   if (run_.void_control.motion == VoidMotion::kinematic)
-    kinematic_void_.update_velocities(mesh_, points_, run_.void_control, run_.inflow, particles_);
+    kinematic_void_.update_velocities(dt, mesh_, points_, run_.inflow, particles_);
   move_particles(dt);
   time_ += dt;
   last_dt_ = dt;

@@ -6,13 +6,31 @@
 
 namespace tessera {
 
-void KinematicVoid::update_velocities(const Mesh& mesh, const PointPositions& points,
-                                      const VoidControl& control,
+namespace {
+// The share of a surface cell's area error its void neighbours remove in one step (all of it
+// overshoots: docs/method.md, "Void particles").
+constexpr double kVolumeErrorRelaxation = 0.5;
+}  // namespace
+
+void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPositions& points,
                                       const std::vector<InflowSpec>& inflow,
                                       Particles& particles) {
   const auto n = static_cast<long>(mesh.n_cells);
   new_u_.resize(n);
   new_v_.resize(n);
+  void_face_length_.resize(n);
+  // Per material cell, the length of its faces with void (its free surface).
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    double length = 0.0;
+    if (!particles.is_void[c])
+      for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+        const int f = mesh.cell_faces[k];
+        if (!mesh.is_wall_face(f) && particles.is_void[mesh.neighbour(f, static_cast<int>(c))])
+          length += mesh.face_length[f];
+      }
+    void_face_length_[c] = length;
+  }
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
     new_u_[c] = particles.u[c];
@@ -47,11 +65,12 @@ void KinematicVoid::update_velocities(const Mesh& mesh, const PointPositions& po
         void_v += weight * particles.v[nb];
         continue;
       }
-      // A material neighbour: follow it, drawn toward it by H V_ERR (eq. 48).
-      const double volume = particles.volume(nb);
-      const double volume_error = (mesh.cell_area[nb] - volume) / volume;
-      const double gain = control.gain * std::sqrt(mesh.cell_area[nb]) / control.flow_time;
-      const double pull = gain * volume_error;
+      // A material neighbour: follow it, drawn toward it so as to remove its share S_k / S_void
+      // of a fraction of the material cell's area error within this step: moving the face's
+      // particle by d along n moves the face by d / 2 and changes the cell's area by S_k d / 2.
+      const double excess = mesh.cell_area[nb] - particles.volume(nb);
+      const double pull =
+          kVolumeErrorRelaxation * 2.0 * excess / (void_face_length_[nb] * dt);
       surface_weight += length;
       surface_u += length * (particles.u[nb] + pull * nx);
       surface_v += length * (particles.v[nb] + pull * ny);

@@ -1,11 +1,14 @@
 #pragma once
 // Kinematic void (docs/method.md, "Void particles"). Void particles exist only to keep the mesh
 // whole around free surfaces (section 3.5); here they carry no hydrodynamics. A void particle
-// that shares a face with material moves with that material, plus the volumetric-error
-// correction of eq. (48) along the face normal toward it:
-//   w = sum_k S_k (u_k + H_k V_ERR,k n_k) / sum_k S_k   over its material neighbours k,
-// with H_k = C sqrt(A_k) / T (eq. 48) and n_k the unit normal toward neighbour k, so a
-// material cell that is too large (V_ERR > 0) draws its void neighbour in (criterion iii).
+// that shares a face with material moves with that material, plus a pull along the face normal
+// toward it that removes half of the material cell's area error within the step:
+//   w = sum_k S_k (u_k + d_k n_k / dt) / sum_k S_k   over its material neighbours k,
+//   d_k = (1/2) 2 (A_k - m_k / rho_k) / S_void,k
+// (moving the particle by d along n moves the face by d / 2; S_void,k, the length of cell k's
+// faces with void, shares the correction among its void neighbours), so a material cell that
+// is too large (V_ERR > 0, eq. 46) draws its void neighbours in (criterion iii) and one too
+// small pushes them out.
 // Any other void particle takes the mean velocity of its void neighbours and of its mirror
 // images across the walls (weights S_k / d_k), one Jacobi sweep per step: the motion of the
 // surfaces spreads into the void a cell per step, faster than any surface moves, and no void
@@ -26,11 +29,12 @@ class KinematicVoid {
   // Sets the velocity (u, v) of every void particle from the material velocities of the new
   // level and the void velocities of the old; material particles are untouched. Walls move
   // at the inflow speed on inflow apertures and are at rest elsewhere.
-  void update_velocities(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
+  void update_velocities(double dt, const Mesh& mesh, const PointPositions& points,
                          const std::vector<InflowSpec>& inflow, Particles& particles);
 
  private:
   std::vector<double> new_u_, new_v_;
+  std::vector<double> void_face_length_;  // per material cell: its faces with void
 };
 
 }  // namespace tessera

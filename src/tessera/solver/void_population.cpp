@@ -37,20 +37,45 @@ bool crushed(const Mesh& mesh, const PointPositions& points, double fraction, do
   return false;
 }
 
-// Whether void cell c is a bubble that the material has closed: every neighbour is material,
-// and their own volumes m / rho would fill their cells and the bubble (A_c + sum A_nb <=
-// sum m_nb / rho_nb). Removing it then lowers their volumetric error (eq. 46).
-bool closed_bubble(const Mesh& mesh, const Particles& particles, int c) {
-  double geometric = mesh.cell_area[c], thermodynamic = 0.0;
+// Whether the material around void cell c has closed on it: the material neighbours converge
+// on it (sum_k S_k (u_k - u_mean) . n_k < 0, n_k toward neighbour k, u_mean their face-weighted
+// mean velocity: their own motion, not the void's), and their own volumes m / rho exceed their
+// cells by at least the part of c's area that removing c would give them (their share of its
+// perimeter), so that the removal lowers their volumetric error (eq. 46). A bubble the
+// material fills goes, and void in a closing corner; void drawn into a gap that opens stays.
+// Only cells smaller than their reference: a well-resolved void cell is kept.
+bool closed_by_material(const Mesh& mesh, const Particles& particles, double reference, int c) {
+  if (mesh.cell_area[c] >= reference) return false;
+  double perimeter = 0.0, material_perimeter = 0.0, shortfall = 0.0;
+  double mean_u = 0.0, mean_v = 0.0;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
-    if (mesh.is_wall_face(f)) return false;
+    perimeter += mesh.face_length[f];
+    if (mesh.is_wall_face(f)) continue;
     const int nb = mesh.neighbour(f, c);
-    if (particles.is_void[nb]) return false;
-    geometric += mesh.cell_area[nb];
-    thermodynamic += particles.volume(nb);
+    if (particles.is_void[nb]) continue;
+    material_perimeter += mesh.face_length[f];
+    shortfall += particles.volume(nb) - mesh.cell_area[nb];
+    mean_u += mesh.face_length[f] * particles.u[nb];
+    mean_v += mesh.face_length[f] * particles.v[nb];
   }
-  return geometric <= thermodynamic;
+  if (material_perimeter == 0.0 ||
+      shortfall < mesh.cell_area[c] * material_perimeter / perimeter)
+    return false;
+  mean_u /= material_perimeter;
+  mean_v /= material_perimeter;
+  double convergence = 0.0;
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+    const int f = mesh.cell_faces[k];
+    if (mesh.is_wall_face(f)) continue;
+    const int nb = mesh.neighbour(f, c);
+    if (particles.is_void[nb]) continue;
+    const double sign = mesh.outward_sign(f, c);
+    convergence += mesh.face_length[f] * sign *
+                   ((particles.u[nb] - mean_u) * mesh.face_normal_x[f] +
+                    (particles.v[nb] - mean_v) * mesh.face_normal_y[f]);
+  }
+  return convergence < 0.0;
 }
 
 // The vertex of cell c farthest from its particle.
@@ -94,7 +119,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     const int ci = static_cast<int>(c);
     const double reference = reference_area(mesh, particles, ci);
     if (crushed(mesh, points, control.remove_fraction, reference, ci) ||
-        closed_bubble(mesh, particles, ci))
+        closed_by_material(mesh, particles, reference, ci))
       remove_[c] = 1;
     else if (mesh.cell_area[c] > control.split_ratio * reference)
       split_toward_vertex_[c] = farthest_vertex(mesh, particles, ci);

@@ -6,9 +6,11 @@
 //    out between approaching surfaces, void crushed against a wall (also: a void particle
 //    closer to a wall than remove_fraction of its cell's size). The space goes to its
 //    neighbours; two surfaces that meet become an interface;
-//  - a bubble (a void cell whose neighbours are all material) is removed once the material
-//    has closed it: when the material neighbours' own volumes m / rho would fill their cells
-//    and the bubble, so that removing it lowers their volumetric error;
+//  - a void cell smaller than its reference is removed once the material has closed on it:
+//    when its material neighbours converge on it and their own volumes m / rho exceed their
+//    cells by at least the part of its area they would get (their share of its perimeter), so
+//    that removing it lowers their volumetric error: a bubble the material fills, void in a
+//    closing corner;
 //  - a void cell larger than split_ratio times its reference area is split in two (the new
 //    particle, a copy of the old, halfway from it toward its cell's farthest vertex), so free
 //    surfaces keep their resolution as void opens behind them.
