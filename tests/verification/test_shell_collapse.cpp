@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "tessera/diagnostics/totals.hpp"
+#include "tessera/diagnostics/volume_error.hpp"
 #include "tessera/eos/osborne.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
 #include "tessera/solver/simulation.hpp"
@@ -100,8 +101,11 @@ TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
   const Totals start = compute_totals(sim.particles());
   // Run until 99.9 % of the kinetic energy is dissipated (the paper's stopping time).
   double stop_time = 0.0;
+  double surface_volume_error = 0.0;  // the largest over the run (the paper: < 1 % throughout)
   while (sim.time() < 200e-6) {
     sim.step(1e30);
+    surface_volume_error = std::max(surface_volume_error,
+                                    largest_surface_volume_error(sim.mesh(), sim.particles()));
     if (compute_totals(sim.particles()).kinetic_energy < 1e-3 * start.kinetic_energy) {
       stop_time = sim.time();
       break;
@@ -115,7 +119,9 @@ TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
   RecordProperty("outer_stop_radius_mm", std::to_string(outer * 1e3));
   RecordProperty("energy_change_relative",
                  std::to_string((end.total_energy - start.total_energy) / start.total_energy));
+  RecordProperty("largest_surface_volume_error", std::to_string(surface_volume_error));
   ASSERT_GT(stop_time, 0.0) << "the shell did not stop by 200 us";
+  EXPECT_LT(surface_volume_error, 0.01);
   EXPECT_NEAR(inner, kStopInner, 0.02 * kStopInner);
   EXPECT_NEAR(outer, kStopOuter, 0.02 * kStopOuter);
   EXPECT_NEAR(end.total_energy, start.total_energy, 1e-10 * start.total_energy);

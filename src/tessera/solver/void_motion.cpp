@@ -7,9 +7,9 @@
 namespace tessera {
 
 namespace {
-// The share of a surface cell's area error its void neighbours remove in one step (all of it
-// overshoots: docs/method.md, "Void particles").
-constexpr double kVolumeErrorRelaxation = 0.5;
+// The share of a surface cell's area error its void neighbours remove in one step (half of it
+// already overshoots on a convected mesh: docs/method.md, "Void particles").
+constexpr double kVolumeErrorRelaxation = 0.2;
 }  // namespace
 
 void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPositions& points,

@@ -2,9 +2,9 @@
 // Kinematic void (docs/method.md, "Void particles"). Void particles exist only to keep the mesh
 // whole around free surfaces (section 3.5); here they carry no hydrodynamics. A void particle
 // that shares a face with material moves with that material, plus a pull along the face normal
-// toward it that removes half of the material cell's area error within the step:
+// toward it that removes a fifth of the material cell's area error within the step:
 //   w = sum_k S_k (u_k + d_k n_k / dt) / sum_k S_k   over its material neighbours k,
-//   d_k = (1/2) 2 (A_k - m_k / rho_k) / S_void,k
+//   d_k = (1/5) 2 (A_k - m_k / rho_k) / S_void,k
 // (moving the particle by d along n moves the face by d / 2; S_void,k, the length of cell k's
 // faces with void, shares the correction among its void neighbours), so a material cell that
 // is too large (V_ERR > 0, eq. 46) draws its void neighbours in (criterion iii) and one too
