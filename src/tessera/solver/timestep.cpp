@@ -28,7 +28,11 @@ double cell_crossing_time(const Mesh& mesh, const Particles& particles,
     const double other = mesh.is_wall_face(f) ? -own : particles.u[nb] * nx + particles.v[nb] * ny;
     velocity_jump = std::max(velocity_jump, std::abs(other - own));
   }
-  const double size = 2.0 * mesh.cell_area[c] / perimeter;
+  // A material cell's own volume m / rho bounds its size too: where the mesh gives it more
+  // room than it has (V_ERR > 0, eq. 46) its faces must not sweep its volume away in a step.
+  const double area = kinematic_void ? mesh.cell_area[c]
+                                     : std::min(mesh.cell_area[c], particles.volume(c));
+  const double size = 2.0 * area / perimeter;
   return size / ((kinematic_void ? 0.0 : signal_speed[c]) + velocity_jump);
 }
 

@@ -4,7 +4,9 @@
 // with h_i = 2 V_i / P_i (twice the cell area over its perimeter: half the spacing on square
 // and hexagonal lattices, small on slivers, but not small when two particles come close inside
 // well-shaped cells; docs/method.md), c_i the signal speed of the particle and |du|_i the
-// largest normal velocity difference with a neighbour.
+// largest normal velocity difference with a neighbour. V_i is the smaller of the cell's area
+// and its own volume m / rho, so a cell the mesh gives more room than it has is not emptied
+// in one step (the kinematic void's cells: their area).
 #include <cstddef>
 #include <vector>
 
