@@ -141,6 +141,9 @@ int main(int argc, char** argv) {
   render->add_flag("--log", picture.log_scale, "colour (and contour) by log10 of the field");
   render->add_option("--width", picture.map_width_pixels, "the map's width in pixels")
       ->check(CLI::Range(16, 8000));
+  std::vector<double> colour_range;
+  render->add_option("--range", colour_range, "the colour bar's ends LOW HIGH (default: the field's)")
+      ->expected(2);
 
   auto* materials = app.add_subcommand("materials", "list the materials library");
 
@@ -158,6 +161,10 @@ int main(int argc, char** argv) {
     if (*check) return check_command(deck, sets);
     if (*materials) return materials_command();
     if (*render) {
+      if (colour_range.size() == 2) {
+        picture.range_low = colour_range[0];
+        picture.range_high = colour_range[1];
+      }
       render_snapshot_png(snapshot, field, png, picture);
       std::cout << fmt::format("wrote {}\n", png);
       return 0;

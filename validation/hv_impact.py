@@ -1,42 +1,69 @@
 #!/usr/bin/python3
 """High-velocity impacts (Howell & Ball 2002, section 4.4): our runs beside the paper.
 
-    validation/hv_impact.py [--run] [--case al|steel|both] [--out DIR]
+    validation/hv_impact.py [--run] [--case al|steel|both] [--out DIR] [--report]
 
---run runs `build/tessera run examples/hv_impact_<case>.toml -o DIR/<case>` first (a few
-minutes each on 2 cores). Prints, next to the paper's figures
-(validation/paper_numbers_hv_impact.toml):
+--run runs `build/tessera run examples/hv_impact_<case>.toml -o DIR/<case>` first (about
+11-25 min each on one core; one thread unless --threads says otherwise). Prints, next to the
+paper's figures (validation/paper_numbers_hv_impact.toml):
   - the pressure at the projectile's centre at 1 us (the probe 'projectile_centre') and the
     largest pressure in the projectile then;
   - the lowest pressure in the materials at 2 us;
   - at 8 us, the projectile's advance through the plate: its leading edge's x less the
-    plate's initial front face (x = 20 mm), and the hole's width: the gap in y between the
-    plate's material above and below the axis, among plate particles within 4 mm of the
-    plate's initial position;
-  - the void particles removed and added, the steps and the wall time (from the run's log).
+    plate's initial front face (x = 20 mm), the projectile's thickness in x (the extent of its
+    particles within 1 mm of the axis, so that ejecta do not count), and the hole's width: the gap in y between the plate's material above and below
+    the axis, among plate particles within 4 mm of the plate's initial position;
+  - the void particles removed and added, the steps and the wall time (from the run's log);
+and draws, as the paper's Figs. 12 (aluminium) and 14 (steel), the pressure with 1 GPa
+contours and the material interfaces (`tessera render --field pressure --contours 1e9`) and
+the materials (`--field material`) at 1, 2, ..., 8 us, the pressure on one colour scale
+(-20 to 30 GPa, beyond which the end colours): one picture per time in
+DIR/figures/<case>/ and the eight together in DIR/figures/fig12_al_pressure.png,
+fig12_al_material.png (fig14_steel_* for steel). --report also writes the markdown section
+DIR/report.md, the cases not run listed as such (validation/report.py assembles
+docs/validation.md).
 """
 import argparse
 import csv
+import os
 import pathlib
 import re
 import subprocess
 import sys
+import time
 import tomllib
 
 import h5py
 import numpy as np
 
+import reportlib
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PLATE_FRONT, PLATE_BACK = 0.020, 0.022  # m
+AXIS_BAND = 0.001                      # m: the projectile's thickness is measured within it of y = 0
+PICTURE_TIMES_US = [1, 2, 3, 4, 5, 6, 7, 8]
+PANEL_WIDTH = 400                      # px of each picture's map
+CONTOUR_INTERVAL = 1e9                 # Pa: Figs. 12 and 14, 1.0e6 kPa
+PRESSURE_RANGE = (-20e9, 30e9)         # Pa: one colour scale for every picture of both cases
+CASES = {"al": {"title": "aluminium on aluminium", "paper": "al_on_al", "figure": 12},
+         "steel": {"title": "steel on aluminium", "paper": "steel_on_al", "figure": 14}}
 
 
-def snapshot_at(out, time):
+class Failure(Exception):
+    pass
+
+
+def snapshot_at(out, time, tolerance=None):
     best = None
     for path in sorted(out.glob("snapshot_*.h5")):
         with h5py.File(path, "r") as f:
             t = f.attrs["time"]
         if best is None or abs(t - time) < abs(best[0] - time):
             best = (t, path)
+    if best is None:
+        raise Failure(f"{out} has no snapshots: run with --run first")
+    if tolerance is not None and abs(best[0] - time) > tolerance:
+        return None
     return best
 
 
@@ -52,6 +79,8 @@ def probe_at(out, time):
 
 
 def measure(out):
+    if not (out / "probes.csv").exists():
+        raise Failure(f"{out / 'probes.csv'} is missing: run with --run first")
     result = {}
     t1, p1 = probe_at(out, 1e-6)
     result["centre_pressure_1us_GPa"] = p1 / 1e9
@@ -68,6 +97,8 @@ def measure(out):
     projectile = (f["material"] == 0) & (f["is_void"] == 0)
     plate = (f["material"] == 1) & (f["is_void"] == 0)
     result["penetration_8us_mm"] = (f["x"][projectile].max() - PLATE_FRONT) * 1e3
+    axis = projectile & (np.abs(f["y"]) < AXIS_BAND)  # the body on the axis, not the ejecta
+    result["projectile_thickness_8us_mm"] = (f["x"][axis].max() - f["x"][axis].min()) * 1e3 if axis.any() else float("nan")
     near = plate & (f["x"] > PLATE_FRONT - 0.004) & (f["x"] < PLATE_BACK + 0.004)
     above = f["y"][near & (f["y"] > 0)]
     below = f["y"][near & (f["y"] < 0)]
@@ -76,8 +107,12 @@ def measure(out):
     return result
 
 
-def log_figures(log):
-    text = log.read_text() if log.exists() else ""
+def log_figures(out):
+    text = ""
+    for name in ("run.log", "log.txt"):
+        if (out / name).exists():
+            text = (out / name).read_text()
+            break
     figures = {}
     m = re.search(r"done: (\d+) steps.*?([\d.]+) s wall", text)
     if m:
@@ -85,7 +120,202 @@ def log_figures(log):
     m = re.search(r"void particles: (\d+) removed, (\d+) added", text)
     if m:
         figures["void_removed"], figures["void_added"] = int(m.group(1)), int(m.group(2))
+    m = re.search(r"tessera: (\d+) particles", text)
+    if m:
+        figures["initial_particles"] = int(m.group(1))
+    m = re.search(r"total energy change ([-+.\deE]+) \(relative\)", text)
+    if m:
+        figures["energy_change"] = float(m.group(1))
     return figures
+
+
+def run_case(case, out, tessera, threads, sets):
+    out.mkdir(parents=True, exist_ok=True)
+    command = [str(tessera), "run", str(ROOT / "examples" / f"hv_impact_{case}.toml"), "-o", str(out)]
+    for s in sets:
+        command += ["--set", s]
+    print(f"running {CASES[case]['title']} into {out} ...", flush=True)
+    started = time.monotonic()
+    with open(out / "run.log", "w") as log:
+        status = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT,
+                                env=dict(os.environ, OMP_NUM_THREADS=str(threads))).returncode
+    wall = time.monotonic() - started
+    if status != 0:
+        raise Failure(f"{case}: tessera exited with status {status}; see {out / 'run.log'}")
+    reportlib.record_run(out, wall, threads)
+
+
+def render(tessera, snapshot, field, png, contours=None, colour_range=None):
+    command = [str(tessera), "render", str(snapshot), "--field", field, "--width", str(PANEL_WIDTH), "-o", str(png)]
+    if contours:
+        command += ["--contours", f"{contours:g}"]
+    if colour_range:
+        command += ["--range", f"{colour_range[0]:g}", f"{colour_range[1]:g}"]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise Failure(f"tessera render {snapshot} --field {field} failed: {result.stderr.strip()}")
+
+
+def map_of(png):
+    """The map of a `tessera render` picture, without its title band and colour bar: the
+    rectangle of non-white pixels under the column where the map starts (the domain is all
+    cells, void grey, so the map has no white inside)."""
+    import matplotlib.image as mpimg
+    image = mpimg.imread(png)[..., :3]
+    coloured = np.any(image < 0.97, axis=2)
+    columns = np.flatnonzero(coloured.any(axis=0))
+    if columns.size == 0:
+        raise Failure(f"{png} is blank")
+    x0 = columns[0]
+    rows = np.flatnonzero(coloured[:, x0 + 2])
+    y0, y1 = rows[0], rows[-1] + 1
+    return image[y0:y1, x0:x0 + PANEL_WIDTH]
+
+
+def write_figures(case, out, figures, tessera):
+    """Figs. 12 / 14: pressure (1 GPa contours, interfaces) and materials at 1-8 us. Returns
+    the two eight-panel figures written (times the run has no snapshot for are left blank)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import Normalize
+    from matplotlib.cm import ScalarMappable
+
+    number = CASES[case]["figure"]
+    panels_dir = figures / case
+    panels_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for field, contours, colour_range in (("pressure", CONTOUR_INTERVAL, PRESSURE_RANGE), ("material", None, None)):
+        panels = []
+        for t_us in PICTURE_TIMES_US:
+            found = snapshot_at(out, t_us * 1e-6, tolerance=0.02e-6)
+            if found is None:
+                panels.append((t_us, None))
+                continue
+            png = panels_dir / f"{field}_{t_us}us.png"
+            render(tessera, found[1], field, png, contours, colour_range)
+            panels.append((t_us, png))
+        if all(p is None for _, p in panels):
+            continue
+        fig, axes = plt.subplots(2, 4, figsize=(12.0, 6.9))
+        for k, (ax, (t_us, png)) in enumerate(zip(axes.flat, panels)):
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"({'abcdefgh'[k]}) {t_us} µs", fontsize=9)
+            if png is None:
+                ax.text(0.5, 0.5, "no snapshot", ha="center", va="center", transform=ax.transAxes)
+            else:
+                ax.imshow(map_of(png), interpolation="antialiased")
+        if field == "pressure":
+            what = "pressure with 1 GPa contours and the material interfaces"
+            fig.subplots_adjust(left=0.01, right=0.9, top=0.9, bottom=0.02, wspace=0.04, hspace=0.12)
+            bar = fig.add_axes([0.92, 0.1, 0.015, 0.75])
+            fig.colorbar(ScalarMappable(Normalize(colour_range[0] / 1e9, colour_range[1] / 1e9), cmap="viridis"),
+                         cax=bar, label="pressure [GPa]")
+        else:
+            what = "materials: projectile dark, plate yellow, void grey"
+            fig.subplots_adjust(left=0.01, right=0.99, top=0.9, bottom=0.02, wspace=0.04, hspace=0.12)
+        fig.suptitle(f"Fig. {number}: {CASES[case]['title']}, {what}", fontsize=11)
+        path = figures / f"fig{number}_{case}_{field}.png"
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+QUANTITIES = [  # key, label, unit, paper key, cases
+    ("centre_pressure_1us_GPa", "pressure at the projectile's centre, 1 us", "GPa", "centre_pressure_1us_GPa", ("al",)),
+    ("max_pressure_1us_GPa", "largest pressure in the projectile, 1 us", "GPa", "max_pressure_1us_GPa", ("steel",)),
+    ("min_pressure_2us_GPa", "lowest pressure in the materials, 2 us", "GPa", "min_pressure_2us_GPa", ("al",)),
+    ("penetration_8us_mm", "advance through the plate, 8 us", "mm", "penetration_8us_mm", ("al", "steel")),
+    ("hole_width_8us_mm", "hole width, 8 us", "mm", "hole_width_8us_mm", ("al", "steel")),
+    ("projectile_thickness_8us_mm", "projectile's thickness in x, 8 us", "mm", "projectile_thickness_8us_mm", ("al",)),
+]
+
+
+def paper_values(ref, key):
+    value = ref.get(key)
+    if value is None:
+        return None, None
+    if isinstance(value, dict):
+        return value["fl"], value.get("ad_sph")
+    return value, None
+
+
+def print_case(case, out, ours, ref):
+    print(f"== {CASES[case]['title']} ({out})")
+    for key, label, unit, paper_key, cases in QUANTITIES:
+        fl, sph = paper_values(ref, paper_key)
+        if case not in cases and fl is None:
+            if key == "centre_pressure_1us_GPa":
+                print(f"  {label + ':':42s}{ours[key]:7.2f} {unit}")
+            continue
+        text = f"  {label + ':':42s}{ours[key]:7.2f} {unit}"
+        if fl is not None:
+            text += f"   paper {fl}" + (f" (SPH {sph})" if sph is not None else "") + f" {unit}"
+        print(text)
+    for key, value in log_figures(out).items():
+        print(f"  {key}: {value}")
+
+
+def report_section(paper, done, missing, figures, base):
+    lines = ["## High-velocity impacts (section 4.4, Figs. 12 and 14)", ""]
+    setup = paper["setup"]
+    lines.append("`validation/hv_impact.py --run --report` runs `examples/hv_impact_al.toml` and "
+                 "`examples/hv_impact_steel.toml` (a 10 mm projectile at "
+                 f"{setup['impact_velocity_m_s'] / 1e3:.1f} km/s on a 2 x 50 mm aluminium plate, CFL {setup['cfl']}) to 8 us. "
+                 f"The paper has {setup['projectile_particles']:,} particles in the projectile, "
+                 f"{setup['target_particles']:,} in the plate and {setup['total_particles']:,} in all, N_recon = {setup['n_recon']}.")
+    lines.append("")
+    for case, out, ours in done:
+        log = log_figures(out)
+        extra = []
+        if "initial_particles" in log:
+            extra.append(f"{log['initial_particles']:,} particles at the start")
+        if "steps" in log:
+            extra.append(f"{log['steps']:,} steps")
+        if "void_removed" in log:
+            extra.append(f"void particles {log['void_removed']:,} removed, {log['void_added']:,} added")
+        if "energy_change" in log:
+            extra.append(f"total energy change {log['energy_change']:.1e} (relative)")
+        lines.append(reportlib.run_line(f"{CASES[case]['title']} ({', '.join(extra)})", out))
+    for case in missing:
+        lines.append(f"- {CASES[case]['title']}: **not run yet** (`validation/hv_impact.py --run --case {case}`)")
+    lines.append("")
+    if not done:
+        lines.append("No case has been run yet: there is nothing to compare.")
+        return "\n".join(lines) + "\n"
+    for case, out, ours in done:
+        ref = paper[CASES[case]["paper"]]
+        rows, parts = [], []
+        for key, label, unit, paper_key, cases in QUANTITIES:
+            fl, sph = paper_values(ref, paper_key)
+            if fl is None and key != "centre_pressure_1us_GPa":
+                continue
+            rows.append([f"{label} ({unit})", f"{ours[key]:.2f}", fl, sph])
+            if fl is not None:
+                d = reportlib.relative_pct(ours[key], fl)
+                text = f"{label} {d:+.1f} %"
+                if sph is not None:
+                    lo, hi = min(fl, sph), max(fl, sph)
+                    text += " (between the paper's and SPH's)" if lo <= ours[key] <= hi else ""
+                parts.append((abs(d), text))
+        lines += [f"### {CASES[case]['title'].capitalize()} (Fig. {CASES[case]['figure']})", "",
+                  reportlib.table(["figure", "ours", "paper (free-Lagrange)", "AUTODYN SPH"], rows), ""]
+        close = [t for d, t in parts if d <= 5]
+        far = [t for d, t in parts if d > 5]
+        sentence = "Against the paper's free-Lagrange figures, (ours - paper) / |paper|: "
+        if close:
+            sentence += "within 5 %: " + "; ".join(close)
+        if far:
+            sentence += ("; " if close else "") + "more than 5 % off: " + "; ".join(far)
+        lines += [sentence + ".", ""]
+        for path in figures.get(case, []):
+            caption = (f"Fig. {CASES[case]['figure']}: {CASES[case]['title']}, "
+                       + ("pressure (1 GPa contours) and interfaces" if "pressure" in path.name else "materials")
+                       + " at 1-8 us")
+            lines += [reportlib.figure(path, caption, base), ""]
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -93,42 +323,43 @@ def main():
     parser.add_argument("--run", action="store_true")
     parser.add_argument("--case", choices=["al", "steel", "both"], default="both")
     parser.add_argument("--out", default=str(ROOT / "out" / "hv_impact"))
+    parser.add_argument("--tessera", default=str(ROOT / "build" / "tessera"))
+    parser.add_argument("--threads", type=int, default=1, help="OMP_NUM_THREADS for the runs")
     parser.add_argument("--set", action="append", default=[], help="override passed to tessera run")
+    parser.add_argument("--no-figures", action="store_true", help="print the figures only, draw no pictures")
+    parser.add_argument("--report", action="store_true",
+                        help="also write the markdown section DIR/report.md (cases not run are listed as such)")
     args = parser.parse_args()
     paper = tomllib.load(open(ROOT / "validation" / "paper_numbers_hv_impact.toml", "rb"))
     cases = ["al", "steel"] if args.case == "both" else [args.case]
-    for case in cases:
-        out = pathlib.Path(args.out) / case
-        if args.run:
-            out.mkdir(parents=True, exist_ok=True)
-            command = [str(ROOT / "build" / "tessera"), "run",
-                       str(ROOT / "examples" / f"hv_impact_{case}.toml"), "-o", str(out)]
-            for s in args.set:
-                command += ["--set", s]
-            with open(out / "run.log", "w") as log:
-                status = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT).returncode
-            if status != 0:
-                print(f"{case}: tessera exited with status {status}; see {out / 'run.log'}")
-                sys.exit(status)
-        ours = measure(out)
-        ref = paper["al_on_al" if case == "al" else "steel_on_al"]
-        print(f"== {'aluminium' if case == 'al' else 'steel'} on aluminium ({out})")
-        if case == "al":
-            print(f"  pressure at the projectile's centre, 1 us: {ours['centre_pressure_1us_GPa']:7.2f} GPa"
-                  f"   paper {ref['centre_pressure_1us_GPa']} GPa")
-            print(f"  lowest pressure in the materials, 2 us:   {ours['min_pressure_2us_GPa']:7.2f} GPa"
-                  f"   paper {ref['min_pressure_2us_GPa']} GPa")
-        else:
-            print(f"  largest pressure in the projectile, 1 us: {ours['max_pressure_1us_GPa']:7.2f} GPa"
-                  f"   paper {ref['max_pressure_1us_GPa']} GPa")
-            print(f"  pressure at the projectile's centre, 1 us: {ours['centre_pressure_1us_GPa']:7.2f} GPa")
-        print(f"  advance through the plate, 8 us:          {ours['penetration_8us_mm']:7.2f} mm"
-              f"   paper {ref['penetration_8us_mm']['fl']} (SPH {ref['penetration_8us_mm']['ad_sph']}) mm")
-        print(f"  hole width, 8 us:                         {ours['hole_width_8us_mm']:7.2f} mm"
-              f"   paper {ref['hole_width_8us_mm']['fl']} (SPH {ref['hole_width_8us_mm']['ad_sph']}) mm")
-        for key, value in log_figures(out / "run.log").items():
-            print(f"  {key}: {value}")
+    base = pathlib.Path(args.out)
+    done, missing, figures = [], [], {}
+    try:
+        for case in cases:
+            out = base / case
+            if args.run:
+                run_case(case, out, args.tessera, args.threads, args.set)
+            if args.report and not (out / "probes.csv").exists():
+                missing.append(case)
+                continue
+            ours = measure(out)
+            print_case(case, out, ours, paper[CASES[case]["paper"]])
+            if not args.no_figures:
+                figures[case] = write_figures(case, out, base / "figures", args.tessera)
+                for path in figures[case]:
+                    print(f"  wrote {path}")
+            done.append((case, out, ours))
+        if args.report:
+            missing += [c for c in CASES if c not in cases]
+            base.mkdir(parents=True, exist_ok=True)
+            section = base / "report.md"
+            section.write_text(report_section(paper, done, missing, figures, base))
+            print(f"  wrote {section}")
+    except Failure as e:
+        print(f"hv_impact.py: error: {e}", file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

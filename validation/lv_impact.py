@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Low-velocity impact (Howell & Ball 2002, section 4.3): our runs beside the paper.
 
-    validation/lv_impact.py [--run] [--resolution N ...] [--quick] [--out DIR]
+    validation/lv_impact.py [--run] [--resolution N ...] [--quick] [--out DIR] [--report]
 
 --run runs examples/lv_impact.toml at each chosen resolution of Table VI (particles, void
 included: 4800, 19200, 30000, 76800, 120000; default all five; --quick: 4800 only), with that
@@ -18,7 +18,8 @@ Without --run it reads the runs already in DIR. It prints, beside the paper's nu
 and writes DIR/figures/: fig7a_energies.png (projectile and target energies, all resolutions
 overlaid), fig8_<field>_<t>us.png (sigma_x with the paper's 0.15 GPa contours, and pressure,
 at 2 and 3 us, finest resolution) and fig9_<field>.png (the five probes' u, p, rho and
-sigma_x, finest resolution).
+sigma_x, finest resolution). --report also writes the markdown section DIR/report.md, the
+resolutions not run listed as such (validation/report.py assembles docs/validation.md).
 """
 import argparse
 import math
@@ -32,6 +33,8 @@ import tomllib
 
 import h5py
 import numpy as np
+
+import reportlib
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DECK = ROOT / "examples" / "lv_impact.toml"
@@ -80,7 +83,7 @@ def run_one(paper, resolution, out, tessera, threads):
     if status != 0:
         raise Failure(f"{resolution['particles']} particles: tessera exited with status "
                       f"{status}; see {out / 'run.log'}")
-    (out / "wall_seconds.txt").write_text(f"{wall:.3f} {threads}\n")
+    reportlib.record_run(out, wall, threads)
     return wall
 
 
@@ -216,13 +219,10 @@ def write_figures(paper, runs, figures, tessera):
     return written
 
 
-def report(paper, runs):
-    """Prints our numbers beside the paper's, one resolution a row."""
-    results = paper["results"]
-    print(f"\n== low-velocity impact, section 4.3 (paper: validation/paper_numbers_lv_impact.toml)")
-    print(f"{'particles':>9} {'N_recon':>7} {'steps':>6} {'E error 3us':>12} {'IE_p min':>10} "
-          f"{'at':>7} {'wall':>8} {'rel. cost':>9} {'paper':>6} {'max V_ERR':>9}")
-    base = wall_seconds(runs[0][1])[0] if runs[0][0]["particles"] == 4800 else None
+def collect(paper, runs):
+    """Our numbers for each run, and the convergence figures across them."""
+    rows = []
+    base = wall_seconds(runs[0][1])[0] if runs and runs[0][0]["particles"] == 4800 else None
     minima = []
     for resolution, out in runs:
         history = read_history(out / "history.csv")
@@ -232,11 +232,52 @@ def report(paper, runs):
         minima.append((spacing_m(paper, resolution), e_min))
         wall, threads = wall_seconds(out)
         steps, _ = log_summary(out)
-        relative = f"{wall / base:9.2f}" if wall and base else f"{'-':>9}"
-        print(f"{resolution['particles']:>9} {resolution['n_recon']:>7} {steps or '-':>6} "
-              f"{energy_error_pct(history):11.2e}% {e_min:10.2f} {t_min:5.3f}us "
+        rows.append({"resolution": resolution, "out": out, "steps": steps,
+                     "energy_error_pct": energy_error_pct(history), "t_min": t_min, "e_min": e_min,
+                     "wall": wall, "threads": threads,
+                     "relative": wall / base if wall and base else None,
+                     "max_verr": float(np.max(history["max_volume_error_surface"]))})
+    stress = stress_extremes_gpa(snapshot_at(runs[-1][1], 2.0)) if runs else None
+    return rows, convergence(paper, runs, minima), stress
+
+
+def convergence(paper, runs, minima):
+    """The observed order from the internal-energy minimum: the paper's triple 4,800 /
+    19,200 / 76,800 (h halved twice) when run, and every run triple of consecutive sizes."""
+    result = {"paper_triple": None, "finest_two": None, "orders": []}
+    by_particles = {r["particles"]: m for (r, _), m in zip(runs, minima)}
+    if all(n in by_particles for n in (4800, 19200, 76800)):
+        f = [by_particles[n][1] for n in (4800, 19200, 76800)]
+        ratio = (f[1] - f[0]) / (f[2] - f[1]) if f[2] != f[1] else float("inf")
+        result["paper_triple"] = {"ratio": ratio,
+                                  "order": math.log2(abs(ratio)) if ratio else float("nan"),
+                                  "change_pct": abs(f[2] - f[1]) / abs(f[2]) * 100}
+    if len(runs) >= 2:
+        fine, next_fine = minima[-1][1], minima[-2][1]
+        result["finest_two"] = {"names": (runs[-2][0]["particles"], runs[-1][0]["particles"]),
+                                "change_pct": abs(fine - next_fine) / abs(fine) * 100}
+    for k in range(len(runs) - 2):
+        triple = [minima[k + 2], minima[k + 1], minima[k]]  # fine to coarse
+        p = observed_order([m[0] for m in triple], [m[1] for m in triple])
+        result["orders"].append((" / ".join(str(runs[k + j][0]["particles"]) for j in range(3)), p))
+    return result
+
+
+def report(paper, runs):
+    """Prints our numbers beside the paper's, one resolution a row. Returns what it printed
+    from, for the markdown section."""
+    results = paper["results"]
+    rows, conv, stress = collect(paper, runs)
+    print(f"\n== low-velocity impact, section 4.3 (paper: validation/paper_numbers_lv_impact.toml)")
+    print(f"{'particles':>9} {'N_recon':>7} {'steps':>6} {'E error 3us':>12} {'IE_p min':>10} "
+          f"{'at':>7} {'wall':>8} {'rel. cost':>9} {'paper':>6} {'max V_ERR':>9}")
+    for row in rows:
+        resolution, wall = row["resolution"], row["wall"]
+        relative = f"{row['relative']:9.2f}" if row["relative"] else f"{'-':>9}"
+        print(f"{resolution['particles']:>9} {resolution['n_recon']:>7} {row['steps'] or '-':>6} "
+              f"{row['energy_error_pct']:11.2e}% {row['e_min']:10.2f} {row['t_min']:5.3f}us "
               f"{(f'{wall:7.1f}s' if wall else '-'):>8} {relative} {resolution['relative_time']:6.1f} "
-              f"{np.max(history['max_volume_error_surface']):9.3f}")
+              f"{row['max_verr']:9.3f}")
     print(f"  energy error at 3 us: paper {results['energy_error_3us_pct']['fl']} % (Euler "
           f"{results['energy_error_3us_pct']['euler']} %, AUTODYN Lagrange "
           f"{results['energy_error_3us_pct']['ad_lag']} %, SPH {results['energy_error_3us_pct']['ad_sph']} %)")
@@ -245,39 +286,131 @@ def report(paper, runs):
     if runs and wall_seconds(runs[0][1])[1]:
         print(f"  wall times on {wall_seconds(runs[0][1])[1]} thread(s); paper's 4,800-particle run: "
               f"{results['coarsest_run_seconds']} s on a Pentium III 450 MHz")
-    print_convergence(paper, runs, minima)
-    _, finest = runs[-1]
-    low, high = stress_extremes_gpa(snapshot_at(finest, 2.0))
-    print(f"  sigma_x in the materials at 2 us ({runs[-1][0]['particles']} particles): lowest "
-          f"{low:.2f} GPa, highest {high:.2f} GPa; paper (Fig. 8c) 'tensile ... approximately "
-          f"{results['min_stress_xx_2us_GPa']} GPa' (sign as printed)")
-
-
-def print_convergence(paper, runs, minima):
-    """The observed order from the internal-energy minimum: the paper's triple 4,800 /
-    19,200 / 76,800 (h halved twice) when run, and every run triple of consecutive sizes."""
-    by_particles = {r["particles"]: m for (r, _), m in zip(runs, minima)}
-    if all(n in by_particles for n in (4800, 19200, 76800)):
-        f = [by_particles[n][1] for n in (4800, 19200, 76800)]
-        ratio = (f[1] - f[0]) / (f[2] - f[1]) if f[2] != f[1] else float("inf")
-        print(f"  change of the minimum 4,800 -> 19,200 over 19,200 -> 76,800: {ratio:.2f} "
+    if conv["paper_triple"]:
+        c = conv["paper_triple"]
+        print(f"  change of the minimum 4,800 -> 19,200 over 19,200 -> 76,800: {c['ratio']:.2f} "
               f"(paper: 'just over {paper['results']['internal_energy_minimum_change_ratio']:g}', "
-              f"first order); observed order {math.log2(abs(ratio)) if ratio else float('nan'):.2f}")
-        change = abs(f[2] - f[1]) / abs(f[2]) * 100
-        print(f"  19,200 -> 76,800 change of the minimum: {change:.2f} %")
-    if len(runs) >= 2:
-        fine, next_fine = minima[-1][1], minima[-2][1]
-        print(f"  change of the minimum between the two finest runs "
-              f"({runs[-2][0]['particles']} -> {runs[-1][0]['particles']}): "
-              f"{abs(fine - next_fine) / abs(fine) * 100:.2f} % (paper: energy levels of the two "
+              f"first order); observed order {c['order']:.2f}")
+        print(f"  19,200 -> 76,800 change of the minimum: {c['change_pct']:.2f} %")
+    if conv["finest_two"]:
+        c = conv["finest_two"]
+        print(f"  change of the minimum between the two finest runs ({c['names'][0]} -> {c['names'][1]}): "
+              f"{c['change_pct']:.2f} % (paper: energy levels of the two "
               f"finest typically within {paper['results']['finest_two_change_pct']} %)")
-    for k in range(len(runs) - 2):
-        triple = [minima[k + 2], minima[k + 1], minima[k]]  # fine to coarse
-        p = observed_order([m[0] for m in triple], [m[1] for m in triple])
-        names = " / ".join(str(runs[k + j][0]["particles"]) for j in range(3))
+    for names, p in conv["orders"]:
         print(f"  observed order from the minimum, {names}: "
               f"{'none (not monotone, or no order fits)' if p is None else f'{p:.2f}'} (paper's GCI: never below "
               f"{paper['results']['observed_order_min_gci']})")
+    low, high = stress
+    print(f"  sigma_x in the materials at 2 us ({runs[-1][0]['particles']} particles): lowest "
+          f"{low:.2f} GPa, highest {high:.2f} GPa; paper (Fig. 8c) 'tensile ... approximately "
+          f"{results['min_stress_xx_2us_GPa']} GPa' (sign as printed)")
+    return rows, conv, stress
+
+
+def report_section(paper, runs, missing, collected, figures, base):
+    """The markdown section: Table VI and the section's figures beside ours."""
+    results = paper["results"]
+    lines = ["## Low-velocity impact (section 4.3, Table VI, Figs. 7a, 8 and 9)", ""]
+    lines.append("`validation/lv_impact.py --run --report` runs `examples/lv_impact.toml` at the five resolutions "
+                 "of Table VI (particles with the void, N_recon as Table VI's), each on one thread, to 3 us.")
+    lines.append("")
+    for resolution, out in runs:
+        lines.append(reportlib.run_line(f"{resolution['particles']} particles", out))
+    for resolution in missing:
+        lines.append(f"- {resolution['particles']} particles: **not run yet** "
+                     f"(`validation/lv_impact.py --run --resolution {resolution['particles']}`)")
+    lines.append("")
+    if not runs:
+        lines.append("No resolution has been run yet: there is nothing to compare.")
+        return "\n".join(lines) + "\n"
+    rows, conv, stress = collected
+    e = results["energy_error_3us_pct"]
+    table = []
+    for row in rows:
+        r = row["resolution"]
+        table.append([r["particles"], f"{r['grid'][0]} x {r['grid'][1]}", r["n_recon"], row["steps"],
+                      f"{row['energy_error_pct']:.1e}", f"{row['e_min']:.1f}", f"{row['t_min']:.3f}",
+                      reportlib.duration(row["wall"]) if row["wall"] else None,
+                      f"{row['relative']:.2f}" if row["relative"] else None, r["relative_time"],
+                      f"{100 * row['max_verr']:.1f}"])
+    lines += ["### Table VI: resolutions, energy error and cost", "",
+              reportlib.table(["particles", "grid", "N_recon", "steps", "energy error at 3 us, ours (%)",
+                               "projectile IE minimum (J/m)", "at (us)", "wall time", "relative cost, ours",
+                               "paper", "largest surface V_ERR (%)"], table), ""]
+    worst = max(row["energy_error_pct"] for row in rows)
+    costs = [(row["resolution"]["particles"], row["relative"], row["resolution"]["relative_time"])
+             for row in rows if row["relative"]]
+    sentence = (f"Energy error at 3 us: at most {worst:.1e} % against the paper's {e['fl']} % (Euler {e['euler']} %, "
+                f"AUTODYN Lagrange {e['ad_lag']} %, SPH {e['ad_sph']} %): "
+                f"{'better than the paper at every resolution run' if worst < e['fl'] else 'not at the paper level'}. ")
+    times = [row["t_min"] for row in rows]
+    span = f"{min(times):.2f}" if f"{min(times):.2f}" == f"{max(times):.2f}" else f"{min(times):.2f}-{max(times):.2f}"
+    sentence += (f"The projectile's internal-energy minimum falls at {span} us "
+                 f"(paper: about {results['internal_energy_minimum_time_us']} us). ")
+    if costs:
+        sentence += ("Relative cost: " + ", ".join(f"{n}: {ours:.1f} (paper {theirs})" for n, ours, theirs in costs) + ". ")
+    else:
+        sentence += "No relative cost: the 4,800-particle run with a recorded wall time is missing. "
+    verr = max(row["max_verr"] for row in rows) * 100
+    sentence += (f"The largest surface volumetric error is {verr:.1f} % "
+                 f"({'within' if verr < 1 else 'above'} the paper's 'less than 1 %' of the shell problem).")
+    lines += [sentence, ""]
+
+    lines += ["### Convergence of the projectile's internal-energy minimum (Fig. 7a)", ""]
+    conv_rows = []
+    if conv["paper_triple"]:
+        c = conv["paper_triple"]
+        conv_rows.append(["change 4,800 -> 19,200 over 19,200 -> 76,800", f"{c['ratio']:.2f}",
+                          f"just over {results['internal_energy_minimum_change_ratio']:g}"])
+        conv_rows.append(["observed order from it", f"{c['order']:.2f}", "about 1 (first order)"])
+    if conv["finest_two"]:
+        c = conv["finest_two"]
+        conv_rows.append([f"change between the two finest ({c['names'][0]} -> {c['names'][1]}), %",
+                          f"{c['change_pct']:.2f}", f"typically < {results['finest_two_change_pct']}"])
+    for names, p in conv["orders"]:
+        conv_rows.append([f"observed order, {names}", "none" if p is None else f"{p:.2f}",
+                          f"GCI: never below {results['observed_order_min_gci']}"])
+    if conv_rows:
+        lines += [reportlib.table(["figure", "ours", "paper"], conv_rows), ""]
+        parts = []
+        if conv["paper_triple"]:
+            ratio = conv["paper_triple"]["ratio"]
+            parts.append(f"the ratio of successive changes is {ratio:.2f} against the paper's just over "
+                         f"{results['internal_energy_minimum_change_ratio']:g} "
+                         f"({'consistent with' if 1.6 <= ratio <= 3.0 else 'not'} first order like the paper's)")
+        if conv["finest_two"]:
+            change = conv["finest_two"]["change_pct"]
+            parts.append(f"the two finest runs differ by {change:.2f} % "
+                         f"({'within' if change < results['finest_two_change_pct'] else 'more than'} the paper's "
+                         f"{results['finest_two_change_pct']} %)")
+        lines += ["Convergence: " + "; ".join(parts) + ".", ""]
+    else:
+        lines += ["One resolution only: no convergence figure (Table VI's five resolutions need "
+                  "`validation/lv_impact.py --run`).", ""]
+    low, high = stress
+    lines += ["### Stress at 2 us (Fig. 8c)", "",
+              reportlib.table(["figure", "ours", "paper"],
+                              [[f"lowest sigma_x in the materials at 2 us, GPa ({runs[-1][0]['particles']} particles)",
+                                f"{low:.2f}", f"about {results['min_stress_xx_2us_GPa']} ('tensile')"],
+                               ["highest sigma_x in the materials at 2 us, GPa", f"{high:.2f}", None]]), "",
+              f"The lowest sigma_x at 2 us is {low:.2f} GPa, {low / results['min_stress_xx_2us_GPa']:.2f} times the "
+              f"paper's {results['min_stress_xx_2us_GPa']} GPa; the paper calls its value the largest tension, while "
+              f"with sigma_x = -p + s_x ours is compression (the highest, {high:.2f} GPa, is our largest tension), so "
+              "the sign conventions may differ and the comparison is of magnitudes only.", ""]
+    lines += ["### Figures", ""]
+    wanted = {"fig7a_energies.png": "Fig. 7a: projectile and target energies, every resolution run",
+              "fig8_stress_xx_2us.png": "Fig. 8: sigma_x at 2 us, 0.15 GPa contours (finest run)",
+              "fig8_pressure_3us.png": "Fig. 8: pressure at 3 us, 0.15 GPa contours (finest run)",
+              "fig9_stress_xx.png": "Fig. 9: sigma_x at the five probes (finest run)",
+              "fig9_u.png": "Fig. 9: x-velocity at the five probes (finest run)"}
+    for path in figures:
+        if path.name in wanted:
+            lines += [reportlib.figure(path, wanted[path.name], base), ""]
+    others = [p.name for p in figures if p.name not in wanted]
+    if others:
+        lines += ["Also drawn, in the run folder's figures/: " + ", ".join(others) + ".", ""]
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -291,6 +424,8 @@ def main():
     parser.add_argument("--out", default=str(ROOT / "out" / "lv_impact"))
     parser.add_argument("--tessera", default=str(ROOT / "build" / "tessera"))
     parser.add_argument("--threads", type=int, default=1, help="OMP_NUM_THREADS for the runs")
+    parser.add_argument("--report", action="store_true",
+                        help="also write the markdown section DIR/report.md (runs not made are listed as such)")
     args = parser.parse_args()
     chosen = [4800] if args.quick else sorted(set(args.resolution or known))
     resolutions = [r for r in paper["resolution"] if r["particles"] in chosen]
@@ -300,9 +435,23 @@ def main():
         if args.run:
             for resolution, directory in runs:
                 run_one(paper, resolution, directory, args.tessera, args.threads)
-        report(paper, runs)
-        for path in write_figures(paper, runs, out / "figures", args.tessera):
-            print(f"  wrote {path}")
+        missing = []
+        if args.report:
+            missing = [r for r, d in runs if not (d / "history.csv").exists()]
+            missing += [r for r in paper["resolution"] if r["particles"] not in chosen]
+            missing.sort(key=lambda r: r["particles"])
+            runs = [(r, d) for r, d in runs if (d / "history.csv").exists()]
+        collected, figures = None, []
+        if runs or not args.report:
+            collected = report(paper, runs)
+            figures = write_figures(paper, runs, out / "figures", args.tessera)
+            for path in figures:
+                print(f"  wrote {path}")
+        if args.report:
+            section = out / "report.md"
+            out.mkdir(parents=True, exist_ok=True)
+            section.write_text(report_section(paper, runs, missing, collected, figures, out))
+            print(f"  wrote {section}")
     except Failure as e:
         print(f"lv_impact.py: error: {e}", file=sys.stderr)
         return 2

@@ -123,6 +123,36 @@ TEST_F(RenderTest, TwoMaterialsShowTheColourMapEndsAndABlackInterface) {
   }
 }
 
+// A given colour range is the same for every picture of a series: values at its ends take the
+// map's ends, values beyond them too; a reversed range is an error naming the file.
+TEST_F(RenderTest, AGivenColourRangeSetsTheBarsEnds) {
+  const CellPolygons cells = unit_squares(2, 1);
+  const std::vector<double> density = {1.5, 9.0};  // inside the range, and beyond its high end
+  RenderOptions options;
+  options.map_width_pixels = 400;
+  options.range_low = 1.5;
+  options.range_high = 3.0;
+  const Domain domain{0.0, 2.0, 0.0, 1.0};
+  const fs::path path = dir_ / "range.png";
+  render_cell_field_png(path, cells, domain, density, options);
+  const Picture picture(path);
+  ASSERT_TRUE(picture.ok());
+  EXPECT_TRUE(near(picture.at(kLeft + 50, kTop + 100), kViridisLow));
+  EXPECT_TRUE(near(picture.at(kLeft + 350, kTop + 100), kViridisHigh));
+
+  const std::vector<double> inside = {2.25, 2.25};  // the middle of the range: not an end colour
+  render_cell_field_png(path, cells, domain, inside, options);
+  const Rgb middle = Picture(path).at(kLeft + 50, kTop + 100);
+  EXPECT_FALSE(near(middle, kViridisLow, 40));
+  EXPECT_FALSE(near(middle, kViridisHigh, 40));
+
+  options.range_low = 3.0;
+  options.range_high = 1.5;
+  EXPECT_THROW(render_cell_field_png(dir_ / "reversed.png", cells, domain, density, options),
+               InputError);
+  EXPECT_FALSE(fs::exists(dir_ / "reversed.png"));
+}
+
 TEST_F(RenderTest, OneMaterialHasNoInterfaceLine) {
   const CellPolygons cells = unit_squares(2, 1);
   const std::vector<double> density = {1.0, 2.0};
@@ -248,6 +278,16 @@ TEST_F(RenderTest, RenderCommandDrawsASnapshotField) {
                     dir_).status,
             0);
   EXPECT_TRUE(Picture(dir_ / "density.png").ok());
+  // --range: p = 1 on the left is the middle of 0 to 2, not the top of the bar.
+  ASSERT_EQ(tessera("render " + snapshot.string() + " --field pressure --range 0 2 --width 600 -o " +
+                        png.string(),
+                    dir_).status,
+            0);
+  EXPECT_FALSE(near(Picture(png).at(kLeft + 10, kTop + 10), kViridisHigh, 40));
+  EXPECT_EQ(tessera("render " + snapshot.string() + " --field pressure --range 2 0 -o " +
+                        (dir_ / "reversed.png").string(),
+                    dir_).status,
+            2);
 
   const Result unknown = tessera("render " + snapshot.string() + " --field sigma -o " +
                                      (dir_ / "x.png").string(),

@@ -98,8 +98,20 @@ bool is_blank(const RenderOptions& options, std::size_t cell) {
   return !options.blank_cells.empty() && options.blank_cells[cell] != 0;
 }
 
-// The colour range over the cells that are not blanked and have a colourable value.
+// The options' colour range when given, else the range over the cells that are not blanked and
+// have a colourable value.
 ColourScale colour_scale_of(std::span<const double> values, const RenderOptions& options) {
+  if (std::isfinite(options.range_low) && std::isfinite(options.range_high)) {
+    if (!(options.range_low < options.range_high))
+      throw std::runtime_error(fmt::format("colour range {:g} to {:g}: the low end must be below "
+                                           "the high",
+                                           options.range_low, options.range_high));
+    if (options.log_scale && options.range_low <= 0)
+      throw std::runtime_error(fmt::format("colour range {:g} to {:g}: a log scale needs both "
+                                           "ends positive",
+                                           options.range_low, options.range_high));
+    return ColourScale(options.range_low, options.range_high, options.log_scale);
+  }
   const ColourScale any(0.0, 0.0, options.log_scale);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t c = 0; c < values.size(); ++c) {

@@ -4,6 +4,7 @@
 // free surfaces as heavy black lines, optionally the mesh and contour lines, written as a PNG.
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -26,6 +27,11 @@ struct RenderOptions {
   // > 0: contour lines where the field (its log10, on a log scale) is a multiple of this,
   // linear along the Delaunay edges between the centroids of neighbouring painted cells.
   double contour_interval = 0.0;
+  // Both finite: the colour bar runs from range_low to range_high (values outside take its end
+  // colours), the same for every picture of a series; otherwise it spans the field's values.
+  // range_low < range_high, both > 0 on a log scale.
+  double range_low = std::numeric_limits<double>::quiet_NaN();
+  double range_high = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ImageSize {
@@ -36,10 +42,10 @@ struct ImageSize {
 ImageSize rendered_image_size(const Domain& domain, const RenderOptions& options);
 
 // Paints values[c] on the polygon of every cell c, coloured between the smallest and largest
-// finite (positive, for a log scale) value of the cells not blanked. The PNG is written to a
+// finite (positive, for a log scale) value of the cells not blanked, or over the options' range. The PNG is written to a
 // temporary file and renamed into place; throws InputError naming the file when it cannot be
-// written, there is no value to colour by, or the contour interval would draw more than 1000
-// levels.
+// written, there is no value to colour by, the range is not low < high (both positive on a log
+// scale), or the contour interval would draw more than 1000 levels.
 void render_cell_field_png(const std::filesystem::path& path, const CellPolygons& cells,
                            const Domain& domain, std::span<const double> values,
                            const RenderOptions& options);
