@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo test bench validate report clean
 
 deps:
 	@scripts/install-deps
@@ -19,6 +19,20 @@ test: build
 
 bench: build
 	$(BUILD)/tessera_bench
+
+# The paper's three problems in full (about 1 h 10 min), then docs/validation.md from them.
+validate: build
+	validation/shell_collapse.py --run --report --tessera $(BUILD)/tessera
+	validation/lv_impact.py --run --report --tessera $(BUILD)/tessera
+	validation/hv_impact.py --run --report --tessera $(BUILD)/tessera
+	validation/report.py
+
+# docs/validation.md from the runs already in out/ (the scripts' --report without --run).
+report:
+	validation/shell_collapse.py --report
+	validation/lv_impact.py --report
+	validation/hv_impact.py --report
+	validation/report.py
 
 clean:
 	rm -rf $(BUILD) out

@@ -16,7 +16,7 @@ paper's figures (validation/paper_numbers_hv_impact.toml):
   - the void particles removed and added, the steps and the wall time (from the run's log);
 and draws, as the paper's Figs. 12 (aluminium) and 14 (steel), the pressure with 1 GPa
 contours and the material interfaces (`tessera render --field pressure --contours 1e9`) and
-the materials (`--field material`) at 1, 2, ..., 8 us, the pressure on one colour scale
+the materials (`--field material`) at 1, 2, ..., 8 us (--times: others), the pressure on one colour scale
 (-20 to 30 GPa, beyond which the end colours): one picture per time in
 DIR/figures/<case>/ and the eight together in DIR/figures/fig12_al_pressure.png,
 fig12_al_material.png (fig14_steel_* for steel). --report also writes the markdown section
@@ -73,37 +73,51 @@ def fields(path):
 
 
 def probe_at(out, time):
+    """The probe's pressure at the history row nearest the time; None when the run has no row
+    within 0.05 us of it."""
     rows = [r for r in csv.DictReader(open(out / "probes.csv")) if r["probe"] == "projectile_centre"]
+    if not rows:
+        return None
     row = min(rows, key=lambda r: abs(float(r["time"]) - time))
-    return float(row["time"]), float(row["pressure"])
+    return float(row["pressure"]) if abs(float(row["time"]) - time) <= 0.05e-6 else None
+
+
+def at_time(out, time):
+    """The snapshot at the time (to 0.1 %), or None when the run has none there."""
+    found = snapshot_at(out, time, tolerance=1e-3 * time)
+    return fields(found[1]) if found else None
 
 
 def measure(out):
+    """Our figures; a figure whose time the run did not reach is None."""
     if not (out / "probes.csv").exists():
         raise Failure(f"{out / 'probes.csv'} is missing: run with --run first")
-    result = {}
-    t1, p1 = probe_at(out, 1e-6)
-    result["centre_pressure_1us_GPa"] = p1 / 1e9
-    _, path = snapshot_at(out, 1e-6)
-    f = fields(path)
-    projectile = (f["material"] == 0) & (f["is_void"] == 0)
-    result["max_pressure_1us_GPa"] = f["pressure"][projectile].max() / 1e9
-    _, path = snapshot_at(out, 2e-6)
-    f = fields(path)
-    material = f["is_void"] == 0
-    result["min_pressure_2us_GPa"] = f["pressure"][material].min() / 1e9
-    t8, path = snapshot_at(out, 8e-6)
-    f = fields(path)
-    projectile = (f["material"] == 0) & (f["is_void"] == 0)
-    plate = (f["material"] == 1) & (f["is_void"] == 0)
-    result["penetration_8us_mm"] = (f["x"][projectile].max() - PLATE_FRONT) * 1e3
-    axis = projectile & (np.abs(f["y"]) < AXIS_BAND)  # the body on the axis, not the ejecta
-    result["projectile_thickness_8us_mm"] = (f["x"][axis].max() - f["x"][axis].min()) * 1e3 if axis.any() else float("nan")
-    near = plate & (f["x"] > PLATE_FRONT - 0.004) & (f["x"] < PLATE_BACK + 0.004)
-    above = f["y"][near & (f["y"] > 0)]
-    below = f["y"][near & (f["y"] < 0)]
-    result["hole_width_8us_mm"] = (above.min() - below.max()) * 1e3 if above.size and below.size else float("nan")
-    result["time_8us"] = t8
+    result = {key: None for key, *_ in QUANTITIES}
+    p1 = probe_at(out, 1e-6)
+    if p1 is not None:
+        result["centre_pressure_1us_GPa"] = p1 / 1e9
+    f = at_time(out, 1e-6)
+    if f is not None:
+        projectile = (f["material"] == 0) & (f["is_void"] == 0)
+        result["max_pressure_1us_GPa"] = f["pressure"][projectile].max() / 1e9
+    f = at_time(out, 2e-6)
+    if f is not None:
+        result["min_pressure_2us_GPa"] = f["pressure"][f["is_void"] == 0].min() / 1e9
+    f = at_time(out, 8e-6)
+    if f is not None:
+        projectile = (f["material"] == 0) & (f["is_void"] == 0)
+        plate = (f["material"] == 1) & (f["is_void"] == 0)
+        result["penetration_8us_mm"] = (f["x"][projectile].max() - PLATE_FRONT) * 1e3
+        axis = projectile & (np.abs(f["y"]) < AXIS_BAND)  # the body on the axis, not the ejecta
+        if axis.any():
+            result["projectile_thickness_8us_mm"] = (f["x"][axis].max() - f["x"][axis].min()) * 1e3
+        near = plate & (f["x"] > PLATE_FRONT - 0.004) & (f["x"] < PLATE_BACK + 0.004)
+        above = f["y"][near & (f["y"] > 0)]
+        below = f["y"][near & (f["y"] < 0)]
+        if above.size and below.size:
+            result["hole_width_8us_mm"] = (above.min() - below.max()) * 1e3
+    with h5py.File(sorted(out.glob("snapshot_*.h5"))[-1], "r") as f:
+        result["end_us"] = f.attrs["time"] * 1e6
     return result
 
 
@@ -172,7 +186,7 @@ def map_of(png):
     return image[y0:y1, x0:x0 + PANEL_WIDTH]
 
 
-def write_figures(case, out, figures, tessera):
+def write_figures(case, out, figures, tessera, times_us=PICTURE_TIMES_US):
     """Figs. 12 / 14: pressure (1 GPa contours, interfaces) and materials at 1-8 us. Returns
     the two eight-panel figures written (times the run has no snapshot for are left blank)."""
     import matplotlib
@@ -187,21 +201,25 @@ def write_figures(case, out, figures, tessera):
     written = []
     for field, contours, colour_range in (("pressure", CONTOUR_INTERVAL, PRESSURE_RANGE), ("material", None, None)):
         panels = []
-        for t_us in PICTURE_TIMES_US:
-            found = snapshot_at(out, t_us * 1e-6, tolerance=0.02e-6)
+        for t_us in times_us:
+            found = snapshot_at(out, t_us * 1e-6, tolerance=1e-3 * t_us * 1e-6)
             if found is None:
                 panels.append((t_us, None))
                 continue
-            png = panels_dir / f"{field}_{t_us}us.png"
+            png = panels_dir / f"{field}_{t_us:g}us.png"
             render(tessera, found[1], field, png, contours, colour_range)
             panels.append((t_us, png))
         if all(p is None for _, p in panels):
             continue
-        fig, axes = plt.subplots(2, 4, figsize=(12.0, 6.9))
+        columns = min(4, len(panels))
+        rows = (len(panels) + columns - 1) // columns
+        fig, axes = plt.subplots(rows, columns, figsize=(3.0 * columns, 3.45 * rows), squeeze=False)
+        for ax in axes.flat[len(panels):]:
+            ax.set_axis_off()
         for k, (ax, (t_us, png)) in enumerate(zip(axes.flat, panels)):
             ax.set_xticks([])
             ax.set_yticks([])
-            ax.set_title(f"({'abcdefgh'[k]}) {t_us} µs", fontsize=9)
+            ax.set_title(f"({chr(ord('a') + k)}) {t_us:g} µs", fontsize=9)
             if png is None:
                 ax.text(0.5, 0.5, "no snapshot", ha="center", va="center", transform=ax.transAxes)
             else:
@@ -242,15 +260,19 @@ def paper_values(ref, key):
     return value, None
 
 
+def shown(value, width=7):
+    return f"{value:{width}.2f}" if value is not None else f"{'-':>{width}s}"
+
+
 def print_case(case, out, ours, ref):
-    print(f"== {CASES[case]['title']} ({out})")
+    print(f"== {CASES[case]['title']} ({out}; the run ends at {ours['end_us']:.3g} us)")
     for key, label, unit, paper_key, cases in QUANTITIES:
         fl, sph = paper_values(ref, paper_key)
-        if case not in cases and fl is None:
-            if key == "centre_pressure_1us_GPa":
-                print(f"  {label + ':':42s}{ours[key]:7.2f} {unit}")
+        if case not in cases and key != "centre_pressure_1us_GPa":
             continue
-        text = f"  {label + ':':42s}{ours[key]:7.2f} {unit}"
+        text = f"  {label + ':':42s}{shown(ours[key])} {unit}"
+        if ours[key] is None:
+            text += " (not reached)"
         if fl is not None:
             text += f"   paper {fl}" + (f" (SPH {sph})" if sph is not None else "") + f" {unit}"
         print(text)
@@ -258,7 +280,7 @@ def print_case(case, out, ours, ref):
         print(f"  {key}: {value}")
 
 
-def report_section(paper, done, missing, figures, base):
+def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_US):
     lines = ["## High-velocity impacts (section 4.4, Figs. 12 and 14)", ""]
     setup = paper["setup"]
     lines.append("`validation/hv_impact.py --run --report` runs `examples/hv_impact_al.toml` and "
@@ -287,13 +309,15 @@ def report_section(paper, done, missing, figures, base):
         return "\n".join(lines) + "\n"
     for case, out, ours in done:
         ref = paper[CASES[case]["paper"]]
-        rows, parts = [], []
+        rows, parts, unreached = [], [], []
         for key, label, unit, paper_key, cases in QUANTITIES:
             fl, sph = paper_values(ref, paper_key)
             if fl is None and key != "centre_pressure_1us_GPa":
                 continue
-            rows.append([f"{label} ({unit})", f"{ours[key]:.2f}", fl, sph])
-            if fl is not None:
+            rows.append([f"{label} ({unit})", reportlib.number(ours[key]), fl, sph])
+            if ours[key] is None:
+                unreached.append(label)
+            elif fl is not None:
                 d = reportlib.relative_pct(ours[key], fl)
                 text = f"{label} {d:+.1f} %"
                 if sph is not None:
@@ -309,12 +333,18 @@ def report_section(paper, done, missing, figures, base):
             sentence += "within 5 %: " + "; ".join(close)
         if far:
             sentence += ("; " if close else "") + "more than 5 % off: " + "; ".join(far)
+        if unreached:
+            sentence += ("; " if close or far else "") + (f"not reached (the run ends at {ours['end_us']:.3g} us): "
+                                                          + "; ".join(unreached))
         lines += [sentence + ".", ""]
         for path in figures.get(case, []):
-            caption = (f"Fig. {CASES[case]['figure']}: {CASES[case]['title']}, "
-                       + ("pressure (1 GPa contours) and interfaces" if "pressure" in path.name else "materials")
-                       + " at 1-8 us")
-            lines += [reportlib.figure(path, caption, base), ""]
+            if "pressure" in path.name:
+                caption = (f"Fig. {CASES[case]['figure']}: {CASES[case]['title']}, pressure (1 GPa contours) "
+                           f"and material interfaces at {', '.join(f'{t:g}' for t in times_us)} us")
+                lines += [reportlib.figure(path, caption, base), ""]
+            else:
+                lines += [f"The materials at the same times: `figures/{path.name}` in the runs' folder; each "
+                          f"picture alone in `figures/{case}/`.", ""]
     return "\n".join(lines) + "\n"
 
 
@@ -327,6 +357,8 @@ def main():
     parser.add_argument("--threads", type=int, default=1, help="OMP_NUM_THREADS for the runs")
     parser.add_argument("--set", action="append", default=[], help="override passed to tessera run")
     parser.add_argument("--no-figures", action="store_true", help="print the figures only, draw no pictures")
+    parser.add_argument("--times", type=float, nargs="+", default=PICTURE_TIMES_US,
+                        help="the pictures' times, us (default 1 2 ... 8, as Figs. 12 and 14)")
     parser.add_argument("--report", action="store_true",
                         help="also write the markdown section DIR/report.md (cases not run are listed as such)")
     args = parser.parse_args()
@@ -345,7 +377,7 @@ def main():
             ours = measure(out)
             print_case(case, out, ours, paper[CASES[case]["paper"]])
             if not args.no_figures:
-                figures[case] = write_figures(case, out, base / "figures", args.tessera)
+                figures[case] = write_figures(case, out, base / "figures", args.tessera, args.times)
                 for path in figures[case]:
                     print(f"  wrote {path}")
             done.append((case, out, ours))
@@ -353,7 +385,7 @@ def main():
             missing += [c for c in CASES if c not in cases]
             base.mkdir(parents=True, exist_ok=True)
             section = base / "report.md"
-            section.write_text(report_section(paper, done, missing, figures, base))
+            section.write_text(report_section(paper, done, missing, figures, base, args.times))
             print(f"  wrote {section}")
     except Failure as e:
         print(f"hv_impact.py: error: {e}", file=sys.stderr)

@@ -401,15 +401,13 @@ def report_section(paper, runs, missing, collected, figures, base):
     lines += ["### Figures", ""]
     wanted = {"fig7a_energies.png": "Fig. 7a: projectile and target energies, every resolution run",
               "fig8_stress_xx_2us.png": "Fig. 8: sigma_x at 2 us, 0.15 GPa contours (finest run)",
-              "fig8_pressure_3us.png": "Fig. 8: pressure at 3 us, 0.15 GPa contours (finest run)",
-              "fig9_stress_xx.png": "Fig. 9: sigma_x at the five probes (finest run)",
-              "fig9_u.png": "Fig. 9: x-velocity at the five probes (finest run)"}
+              "fig9_stress_xx.png": "Fig. 9: sigma_x at the five probes (finest run)"}
     for path in figures:
         if path.name in wanted:
             lines += [reportlib.figure(path, wanted[path.name], base), ""]
     others = [p.name for p in figures if p.name not in wanted]
     if others:
-        lines += ["Also drawn, in the run folder's figures/: " + ", ".join(others) + ".", ""]
+        lines += ["Also drawn, in the runs' figures/ folder: " + ", ".join(others) + ".", ""]
     return "\n".join(lines) + "\n"
 
 

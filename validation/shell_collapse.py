@@ -435,11 +435,15 @@ def write_figures(paper, results, figures):
         ax.set_xlabel("time [µs]")
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("radius [mm]")
-    axes[0][0].legend(loc="upper right", fontsize=8)
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    handles, _ = axes[0][0].get_legend_handles_labels()
+    handles += [Line2D([], [], color="black", linestyle=":", linewidth=1, label="theory's stop"),
+                Line2D([], [], color="grey", linestyle="--", linewidth=0.8, label="99.9 % of KE gone"),
+                Patch(color="grey", alpha=0.15, label="1st elastic oscillation")]
+    axes[0][0].legend(handles=handles, loc="upper right", fontsize=7)
     fig.suptitle("Fig. 4: shell radii", fontsize=10)
-    fig.text(0.5, 0.01, "dotted: theory's stopping radii; dashed: stopping time; shaded: first elastic oscillation",
-             ha="center", fontsize=7)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.tight_layout()
     fig4 = figures / "fig4_radii.png"
     fig.savefig(fig4, dpi=90)
     plt.close(fig)
@@ -641,6 +645,7 @@ def main():
         if args.report:
             missing += [c for c in known if c not in cases]
             section = out / "report.md"
+            out.mkdir(parents=True, exist_ok=True)
             section.write_text(report_section(paper, results, sorted(missing, reverse=True), figures, out))
             print(f"  wrote {section}")
         if any(r["t_stop"] is None for r in results):
