@@ -1,8 +1,8 @@
 // The paper's second problem (section 4.3): examples/lv_impact.toml and
 // validation/lv_impact.py. The deck makes Table VI's particle counts (void included) at each of
 // its five resolutions; the script runs the coarsest (4,800 particles, a few seconds), prints it
-// beside the paper and draws Figs. 7a, 8 and 9. The full five (validation/lv_impact.py --run)
-// are not for CI.
+// beside the paper, draws Figs. 7a, 8 and 9 and writes its section of docs/validation.md. The
+// full five (validation/lv_impact.py --run, make validate) are not for CI.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -84,7 +84,7 @@ TEST(LowVelocityImpact, ValidationScriptRunsTheCoarsestResolution) {
   const fs::path dir = tessera::testing_cli::test_directory();
   fs::remove_all(dir / "runs");
   const std::string command = std::string(TESSERA_SOURCE_DIR) +
-                              "/validation/lv_impact.py --run --quick --out " +
+                              "/validation/lv_impact.py --run --quick --report --out " +
                               (dir / "runs").string() + " --tessera " + TESSERA_BINARY + " >" +
                               (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
   const int raw = std::system(command.c_str());
@@ -101,6 +101,13 @@ TEST(LowVelocityImpact, ValidationScriptRunsTheCoarsestResolution) {
         "fig8_pressure_2us.png", "fig8_pressure_3us.png", "fig9_u.png", "fig9_pressure.png",
         "fig9_density.png", "fig9_stress_xx.png"})
     EXPECT_TRUE(is_png(dir / "runs" / "figures" / figure)) << figure;
+  // --report: the markdown section for docs/validation.md, the other four resolutions not run.
+  const std::string section = tessera::testing_cli::slurp(dir / "runs" / "report.md");
+  for (const char* expected :
+       {"## Low-velocity impact", "| 4800 | 60 x 80 | 1 |", "19200 particles: **not run yet**",
+        "120000 particles: **not run yet**", "wall time", "](figures/fig7a_energies.png)",
+        "One resolution only: no convergence figure"})
+    EXPECT_NE(section.find(expected), std::string::npos) << expected << "\n" << section;
   fs::remove_all(dir / "runs");
 }
 
