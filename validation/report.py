@@ -8,7 +8,7 @@ markdown section DIR/report.md beside its runs (default DIR: out/<problem>/). Th
 them in the paper's order under a header (what the report is, how long `make validate` takes,
 the machine it was assembled on, the commit, the cases not run yet), copies the pictures each
 section links into docs/validation/ (prefixed with the problem's folder name, reduced to a
-palette of 64 colours and at most 1,000 pixels wide so the repository stays small) and
+palette of 128 colours and at most 1,000 pixels wide so the repository stays small) and
 rewrites the links. A section that does not exist is reported as not run yet.
 """
 import argparse
@@ -27,7 +27,7 @@ DEFAULT_SECTIONS = [
     ("hv_impact", "High-velocity impacts (section 4.4)"),
 ]
 MAX_WIDTH = 1000
-COLOURS = 64
+COLOURS = 128
 LINK = re.compile(r"!\[([^\]]*)\]\(([^)\s]+)\)")
 
 HEADER = """# Validation: the paper's three problems
