@@ -351,7 +351,8 @@ def window_text(r):
                "no snapshot inside the oscillation")
         return f"at the last snapshot, t = {r['last']['time'] * 1e6:.1f} us ({why})"
     if not r["window_complete"]:
-        return (f"median of {r['window_samples']} snapshots from {t_a * 1e6:.1f} us to the run's end "
+        n = r["window_samples"]
+        return (f"median of {n} snapshot{'s' if n != 1 else ''} from {t_a * 1e6:.1f} us to the run's end "
                 f"at {r['t_end'] * 1e6:.1f} us (the run ends inside the first elastic oscillation)")
     return (f"median of {r['window_samples']} snapshots over the first elastic oscillation, "
             f"{t_a * 1e6:.1f}-{t_b * 1e6:.1f} us")
