@@ -20,18 +20,19 @@ test: build
 bench: build
 	$(BUILD)/tessera_bench
 
-# The paper's three problems in full (about 1 h 10 min), then docs/validation.md from them.
+# The paper's three problems in full (about 1 h 10 min), then docs/validation.md from them. A
+# script whose run fails still writes its section (the failure said in it), and the next goes on.
 validate: build
-	validation/shell_collapse.py --run --report --tessera $(BUILD)/tessera
-	validation/lv_impact.py --run --report --tessera $(BUILD)/tessera
-	validation/hv_impact.py --run --report --tessera $(BUILD)/tessera
+	-validation/shell_collapse.py --run --report --tessera $(BUILD)/tessera
+	-validation/lv_impact.py --run --report --tessera $(BUILD)/tessera
+	-validation/hv_impact.py --run --report --tessera $(BUILD)/tessera
 	validation/report.py
 
 # docs/validation.md from the runs already in out/ (the scripts' --report without --run).
 report:
-	validation/shell_collapse.py --report
-	validation/lv_impact.py --report
-	validation/hv_impact.py --report
+	-validation/shell_collapse.py --report
+	-validation/lv_impact.py --report
+	-validation/hv_impact.py --report
 	validation/report.py
 
 clean:

@@ -4,7 +4,8 @@
     validation/hv_impact.py [--run] [--case al|steel|both] [--out DIR] [--report]
 
 --run runs `build/tessera run examples/hv_impact_<case>.toml -o DIR/<case>` first (about
-11-25 min each on one core; one thread unless --threads says otherwise). Prints, next to the
+20-25 min each on one core; one thread unless --threads says otherwise); with --report, a run
+that fails is reported as failed with what it wrote before (the status is then 3). Prints, next to the
 paper's figures (validation/paper_numbers_hv_impact.toml):
   - the pressure at the projectile's centre at 1 us (the probe 'projectile_centre') and the
     largest pressure in the projectile then;
@@ -116,8 +117,12 @@ def measure(out):
         below = f["y"][near & (f["y"] < 0)]
         if above.size and below.size:
             result["hole_width_8us_mm"] = (above.min() - below.max()) * 1e3
-    with h5py.File(sorted(out.glob("snapshot_*.h5"))[-1], "r") as f:
-        result["end_us"] = f.attrs["time"] * 1e6
+    times = [float(r["time"]) for r in csv.DictReader(open(out / "history.csv"))] if (out / "history.csv").exists() else []
+    if times:
+        result["end_us"] = times[-1] * 1e6
+    else:
+        with h5py.File(sorted(out.glob("snapshot_*.h5"))[-1], "r") as f:
+            result["end_us"] = f.attrs["time"] * 1e6
     return result
 
 
@@ -145,6 +150,7 @@ def log_figures(out):
 
 def run_case(case, out, tessera, threads, sets):
     out.mkdir(parents=True, exist_ok=True)
+    reportlib.clear_failure(out)
     command = [str(tessera), "run", str(ROOT / "examples" / f"hv_impact_{case}.toml"), "-o", str(out)]
     for s in sets:
         command += ["--set", s]
@@ -153,10 +159,9 @@ def run_case(case, out, tessera, threads, sets):
     with open(out / "run.log", "w") as log:
         status = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT,
                                 env=dict(os.environ, OMP_NUM_THREADS=str(threads))).returncode
-    wall = time.monotonic() - started
+    reportlib.record_run(out, time.monotonic() - started, threads)
     if status != 0:
         raise Failure(f"{case}: tessera exited with status {status}; see {out / 'run.log'}")
-    reportlib.record_run(out, wall, threads)
 
 
 def render(tessera, snapshot, field, png, contours=None, colour_range=None):
@@ -365,12 +370,20 @@ def main():
     paper = tomllib.load(open(ROOT / "validation" / "paper_numbers_hv_impact.toml", "rb"))
     cases = ["al", "steel"] if args.case == "both" else [args.case]
     base = pathlib.Path(args.out)
-    done, missing, figures = [], [], {}
+    done, missing, figures, failed = [], [], {}, False
+    if args.report and (base / "report.md").exists():
+        (base / "report.md").unlink()  # never leave an earlier section for report.py to take
     try:
         for case in cases:
             out = base / case
             if args.run:
-                run_case(case, out, args.tessera, args.threads, args.set)
+                try:
+                    run_case(case, out, args.tessera, args.threads, args.set)
+                except Failure as e:
+                    if not args.report:
+                        raise
+                    print(f"hv_impact.py: {e}; reporting what it wrote", file=sys.stderr)
+                    failed = True
             if args.report and not (out / "probes.csv").exists():
                 missing.append(case)
                 continue
@@ -387,6 +400,8 @@ def main():
             section = base / "report.md"
             section.write_text(report_section(paper, done, missing, figures, base, args.times))
             print(f"  wrote {section}")
+        if failed:
+            return 3
     except Failure as e:
         print(f"hv_impact.py: error: {e}", file=sys.stderr)
         return 2

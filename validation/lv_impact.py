@@ -19,7 +19,8 @@ and writes DIR/figures/: fig7a_energies.png (projectile and target energies, all
 overlaid), fig8_<field>_<t>us.png (sigma_x with the paper's 0.15 GPa contours, and pressure,
 at 2 and 3 us, finest resolution) and fig9_<field>.png (the five probes' u, p, rho and
 sigma_x, finest resolution). --report also writes the markdown section DIR/report.md, the
-resolutions not run listed as such (validation/report.py assembles docs/validation.md).
+resolutions not run listed as such (validation/report.py assembles docs/validation.md); with
+--report a resolution whose run fails is listed as failed and the others go on (status 3).
 """
 import argparse
 import math
@@ -65,6 +66,7 @@ def spacing_m(paper, resolution):
 def run_one(paper, resolution, out, tessera, threads):
     """Runs the deck at one resolution; returns the wall seconds measured around it."""
     out.mkdir(parents=True, exist_ok=True)
+    reportlib.clear_failure(out)
     h = spacing_m(paper, resolution)
     command = [str(tessera), "run", str(DECK), "-o", str(out), "--quiet",
                "--set", f"run.mesh_rebuild_every={resolution['n_recon']}"]
@@ -308,7 +310,7 @@ def report(paper, runs):
     return rows, conv, stress
 
 
-def report_section(paper, runs, missing, collected, figures, base):
+def report_section(paper, runs, missing, collected, figures, base, failed=None):
     """The markdown section: Table VI and the section's figures beside ours."""
     results = paper["results"]
     lines = ["## Low-velocity impact (section 4.3, Table VI, Figs. 7a, 8 and 9)", ""]
@@ -317,12 +319,14 @@ def report_section(paper, runs, missing, collected, figures, base):
     lines.append("")
     for resolution, out in runs:
         lines.append(reportlib.run_line(f"{resolution['particles']} particles", out))
+    for particles, message in sorted((failed or {}).items()):
+        lines.append(f"- {particles} particles; **failed**: {message} (not in the tables)")
     for resolution in missing:
         lines.append(f"- {resolution['particles']} particles: **not run yet** "
                      f"(`validation/lv_impact.py --run --resolution {resolution['particles']}`)")
     lines.append("")
     if not runs:
-        lines.append("No resolution has been run yet: there is nothing to compare.")
+        lines.append("No resolution has a complete run: there is nothing to compare.")
         return "\n".join(lines) + "\n"
     rows, conv, stress = collected
     e = results["energy_error_3us_pct"]
@@ -429,16 +433,28 @@ def main():
     resolutions = [r for r in paper["resolution"] if r["particles"] in chosen]
     out = pathlib.Path(args.out)
     runs = [(r, out / str(r["particles"])) for r in resolutions]
+    if args.report and (out / "report.md").exists():
+        (out / "report.md").unlink()  # never leave an earlier section for report.py to take
+    failed = {}
     try:
         if args.run:
             for resolution, directory in runs:
-                run_one(paper, resolution, directory, args.tessera, args.threads)
+                try:
+                    run_one(paper, resolution, directory, args.tessera, args.threads)
+                except Failure as e:
+                    if not args.report:
+                        raise
+                    print(f"lv_impact.py: {e}; reporting the others", file=sys.stderr)
+                    failed[resolution["particles"]] = reportlib.failure(directory) or str(e)
         missing = []
         if args.report:
-            missing = [r for r, d in runs if not (d / "history.csv").exists()]
+            for r, d in runs:
+                if r["particles"] not in failed and reportlib.failure(d):
+                    failed[r["particles"]] = reportlib.failure(d)
+            missing = [r for r, d in runs if not (d / "history.csv").exists() and r["particles"] not in failed]
             missing += [r for r in paper["resolution"] if r["particles"] not in chosen]
             missing.sort(key=lambda r: r["particles"])
-            runs = [(r, d) for r, d in runs if (d / "history.csv").exists()]
+            runs = [(r, d) for r, d in runs if (d / "history.csv").exists() and r["particles"] not in failed]
         collected, figures = None, []
         if runs or not args.report:
             collected = report(paper, runs)
@@ -448,8 +464,10 @@ def main():
         if args.report:
             section = out / "report.md"
             out.mkdir(parents=True, exist_ok=True)
-            section.write_text(report_section(paper, runs, missing, collected, figures, out))
+            section.write_text(report_section(paper, runs, missing, collected, figures, out, failed))
             print(f"  wrote {section}")
+        if failed:
+            return 3
     except Failure as e:
         print(f"lv_impact.py: error: {e}", file=sys.stderr)
         return 2

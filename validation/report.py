@@ -77,7 +77,7 @@ def main():
         for old in figures.glob("*.png"):
             old.unlink()
     figures.mkdir(parents=True, exist_ok=True)
-    bodies, not_run = [], []
+    bodies, not_run, failed = [], [], []
     for path, title in sections:
         if not path.exists():
             name = title or path.parent.name
@@ -100,6 +100,9 @@ def main():
         text = LINK.sub(copy, text)
         heading = re.search(r"^## (.+)$", text, re.M)
         for line in text.splitlines():
+            if "; **failed**: " in line:
+                problem = heading.group(1).split(" (")[0] if heading else prefix
+                failed.append(f"{problem}: {re.match(r'- ([^:;(]+)', line).group(1).strip()}")
             if "**not run yet**" in line:
                 case = line.lstrip("- ").split(":")[0]
                 problem = heading.group(1).split(" (")[0] if heading else prefix
@@ -112,6 +115,11 @@ def main():
     header.append("")
     for note in args.note:
         header += [note, ""]
+    if failed:
+        header.append("**Failed** (their rows below are what the run wrote before it stopped):")
+        header.append("")
+        header += [f"- {item}" for item in failed]
+        header.append("")
     if not_run:
         header.append("**Not run yet** (their tables below have no row for them):")
         header.append("")

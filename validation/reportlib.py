@@ -70,6 +70,29 @@ def log_wall_seconds(out):
     return None
 
 
+def clear_failure(out):
+    """Removes a previous run's failure files, so that they are not taken for this run's."""
+    for name in ("failure_snapshot.h5", "failure_checkpoint.h5"):
+        path = pathlib.Path(out) / name
+        if path.exists():
+            path.unlink()
+
+
+def failure(out):
+    """The run's failure message (tessera's error line from its log) when it stopped on one
+    (it left failure_snapshot.h5), else None."""
+    out = pathlib.Path(out)
+    if not (out / "failure_snapshot.h5").exists():
+        return None
+    for name in ("run.log", "log.txt"):
+        path = out / name
+        if path.exists():
+            for m in re.finditer(r"^tessera: (.+)$", path.read_text(), re.M):
+                if not re.match(r"\d+ particles,", m.group(1)):  # the run's opening line
+                    return m.group(1).strip()
+    return "stopped on a failure (failure_snapshot.h5; no log)"
+
+
 def run_info(out):
     """What is known of how a run was made: wall (s), threads, nproc, cpu, commit, date, and
     'source': 'recorded' (by record_run), 'log' (wall time from the log only) or None."""
@@ -119,6 +142,9 @@ def run_line(name, out):
         text += f", {info['date']}"
     if info["source"] == "log":
         text += " (from the run's log: threads and machine not recorded, the run was not made by this script)"
+    message = failure(out)
+    if message:
+        text += f"; **failed**: {message}"
     return text
 
 

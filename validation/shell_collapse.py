@@ -12,7 +12,8 @@ the first elastic oscillation after the stop, about 30 us long) with a snapshot 
 --snapshot-interval (2 us), on one thread unless --threads says otherwise. If the deck's void
 is `motion = "paper"`, void.flow_time is set to the case's stopping time (eq. 49). Without
 --run it reads the runs already in DIR (a DIR that holds history.csv itself is taken as the
-run of the one --case given, 50 by default).
+run of the one --case given, 50 by default). With --report, a run that fails is reported as
+failed with what it wrote before (the status is then 3).
 
 It prints, beside the paper's numbers (validation/paper_numbers_shell_collapse.toml:
 Tables II-V):
@@ -105,6 +106,7 @@ def case_overrides(deck, case, paper, end_time, snapshot_interval):
 
 def run_case(deck, case, out, tessera, threads, sets):
     out.mkdir(parents=True, exist_ok=True)
+    reportlib.clear_failure(out)
     for name in out.glob("snapshot_*.h5"):
         name.unlink()  # a shorter earlier run's snapshots would be read as this run's
     command = [str(tessera), "run", str(deck), "-o", str(out), "--quiet"]
@@ -117,10 +119,9 @@ def run_case(deck, case, out, tessera, threads, sets):
         log.flush()
         status = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT,
                                 env=dict(os.environ, OMP_NUM_THREADS=str(threads))).returncode
-    wall = time.monotonic() - started
+    reportlib.record_run(out, time.monotonic() - started, threads)
     if status != 0:
         raise Failure(f"r0' = {case} mm: tessera exited with status {status}; see {out / 'run.log'}")
-    reportlib.record_run(out, wall, threads)
 
 
 # -------------------------------------------------------------------------------- measuring
@@ -624,6 +625,9 @@ def main():
     cases = [c for c in known if c in cases]
     out = pathlib.Path(args.out)
     single = (out / "history.csv").exists() and not args.run
+    failed = False
+    if args.report and (out / "report.md").exists():
+        (out / "report.md").unlink()  # never leave an earlier section for report.py to take
     if single and len(cases) > 1:
         cases = [50]
     directories = {c: (out if single else out / str(c)) for c in cases}
@@ -631,7 +635,13 @@ def main():
         if args.run:
             for case in cases:
                 sets = case_overrides(args.deck, case, paper, args.end_time, args.snapshot_interval) + args.set
-                run_case(args.deck, case, directories[case], args.tessera, args.threads, sets)
+                try:
+                    run_case(args.deck, case, directories[case], args.tessera, args.threads, sets)
+                except Failure as e:
+                    if not args.report:
+                        raise
+                    print(f"shell_collapse.py: {e}; reporting what it wrote", file=sys.stderr)
+                    failed = True
         results, missing = [], []
         for case in cases:
             if args.report and not (directories[case] / "history.csv").exists():
@@ -649,6 +659,8 @@ def main():
             out.mkdir(parents=True, exist_ok=True)
             section.write_text(report_section(paper, results, sorted(missing, reverse=True), figures, out))
             print(f"  wrote {section}")
+        if failed:
+            return 3
         if any(r["t_stop"] is None for r in results):
             return 1
     except Failure as e:

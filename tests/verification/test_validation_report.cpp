@@ -7,7 +7,8 @@
 //    seconds) and draws its Fig. 12 at 0.01-0.04 us: the figures of 1, 2 and 8 us are not
 //    reached and must say so, and the steel case is listed as not run;
 //  - validation/report.py assembles the two sections with the low-velocity impact's missing:
-//    pictures copied beside the document, links rewritten, what was not run listed.
+//    pictures copied beside the document, links rewritten, what was not run listed;
+//  - a run that fails is reported as failed (the steel impact stopped at its first step).
 // validation/lv_impact.py --report is tested in test_lv_impact.cpp (its coarsest resolution).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -212,6 +213,26 @@ TEST(ValidationReport, HighVelocityScriptReportsAShortRunHonestly) {
   EXPECT_HAS(text, "](validation/hv_fig12_al_pressure.png)");
   EXPECT_TRUE(is_png(dir / "docs" / "validation" / "hv_fig12_al_pressure.png"));
   EXPECT_EQ(text.find("](figures/"), std::string::npos) << "a link left pointing at the runs";
+}
+
+// A run that fails (here at its first step: run.dt_min above the stable step) is reported as
+// failed, with tessera's message, and the script's status is 3; report.py lists it.
+TEST(ValidationReport, AFailedRunIsReportedAsFailed) {
+  const fs::path dir = tessera::testing_cli::test_directory();
+  fs::remove_all(dir / "hv");
+  const Outcome r = script(dir, kSource + "/validation/hv_impact.py --run --case steel --out " +
+                                    (dir / "hv").string() + " --tessera " + TESSERA_BINARY +
+                                    " --set run.dt_min=1e-6 --times 0.01 --report");
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  const std::string section = slurp(dir / "hv" / "report.md");
+  EXPECT_HAS(section, "steel on aluminium (");
+  EXPECT_HAS(section, "; **failed**: the simulation went non-physical: step 1");
+  EXPECT_HAS(section, "aluminium on aluminium: **not run yet**");
+  const Outcome a = script(dir, kSource + "/validation/report.py " + (dir / "hv" / "report.md").string() +
+                                    " -o " + (dir / "validation.md").string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_HAS(slurp(dir / "validation.md"), "**Failed**");
+  EXPECT_HAS(slurp(dir / "validation.md"), "- High-velocity impacts: steel on aluminium");
 }
 
 }  // namespace
