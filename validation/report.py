@@ -42,8 +42,9 @@ report from the runs already in `out/`).
 
 `make validate` runs, one thread each, one after the other: the low-velocity impact at its
 five resolutions (about 7 min in all on one core, most of it the two finest), the two
-high-velocity impacts (about 20-25 min each) and the three shells (about 5 min each), so
-about 1 h 10 min on the machine below; each section gives the wall time of each of its runs.
+high-velocity impacts (about 20-25 min each) and the three shells (about 5 min each, an
+estimate from a 140 us run: the script runs them to 190 us), so about 1 h 10 min on the
+machine below; each section gives the wall time of each of its runs.
 """
 
 
