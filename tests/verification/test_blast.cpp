@@ -151,5 +151,27 @@ TEST(BlastVerification, SedovShockRadiusIsotropyAndEnergy) {
   EXPECT_LT(fastest_ahead, 1e-3 * shock_speed);
 }
 
+// The `make demo` run (examples/demo.toml): a 10:1 blast in a closed box of air meets a heavy
+// gas cylinder. It has to reach its end time (it once stopped at 0.042 s with the blast at
+// 100:1: docs/method.md, "Known limits"), with mass exact and total energy to round-off in the
+// closed box, and the cylinder compressed by the blast's shock beyond its initial 5 kg/m^3.
+TEST(ExampleDemo, RunsToItsEndTimeConservingMassAndEnergy) {
+  const Problem problem =
+      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "demo.toml");
+  const double end_time = problem.run.end_time;
+  Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+  const Totals start = compute_totals(sim.particles());
+  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
+  const Totals end = compute_totals(sim.particles());
+  EXPECT_DOUBLE_EQ(sim.time(), end_time);
+  EXPECT_EQ(end.mass, start.mass);
+  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);
+  const Particles& p = sim.particles();
+  double densest_heavy_gas = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.material[i] == 1) densest_heavy_gas = std::max(densest_heavy_gas, p.density[i]);
+  EXPECT_GT(densest_heavy_gas, 6.0);
+}
+
 }  // namespace
 }  // namespace tessera
