@@ -22,6 +22,8 @@ if(TESSERA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(OpenMP REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(fmt REQUIRED)
@@ -37,25 +39,57 @@ target_include_directories(tessera_core PUBLIC src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(tessera_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt PkgConfig::TOMLPP
                       PkgConfig::CAIRO ${HDF5_C_LIBRARIES} PRIVATE CGAL::CGAL)
 target_compile_definitions(tessera_core PUBLIC TOML_EXCEPTIONS=1)
-target_compile_definitions(tessera_core PRIVATE TESSERA_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+# The data directory (setup/data_directory.hpp) relative to the binary: the install's, and in
+# the build tree data/ beside the binaries, a link to the source's.
+file(RELATIVE_PATH TESSERA_DATA_FROM_BINARY "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/tessera")
+target_compile_definitions(tessera_core PRIVATE
+  TESSERA_DATA_FROM_BINARY="${TESSERA_DATA_FROM_BINARY}")
+file(CREATE_LINK "${CMAKE_SOURCE_DIR}/data" "${CMAKE_BINARY_DIR}/data" SYMBOLIC)
 
 add_executable(tessera apps/tessera_main.cpp)
 target_link_libraries(tessera PRIVATE tessera_core CLI11::CLI11)
+target_compile_definitions(tessera PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 set_target_properties(tessera PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+install(TARGETS tessera RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES data/materials.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/tessera)
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY examples DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 enable_testing()
 find_package(GTest REQUIRED)
-file(GLOB TESSERA_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp tests/verification/*.cpp)
-add_executable(tessera_tests ${TESSERA_TESTS})
-target_link_libraries(tessera_tests PRIVATE tessera_core GTest::gtest_main CGAL::CGAL)
-target_compile_definitions(tessera_tests PRIVATE
-  TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TESSERA_BINARY="$<TARGET_FILE:tessera>")
-add_dependencies(tessera_tests tessera)
 include(GoogleTest)
+# Two test programs, one per CTest label: `unit` (tests/unit: one piece each, under a minute
+# each) and `verification` (tests/verification: whole problems with known answers).
 # ctest runs tests in parallel, so each test runs on one thread (OpenMP threads spinning on
 # shared cores would slow every test down); ThreadCount tests set their own thread counts.
-gtest_discover_tests(tessera_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
+foreach(label unit verification)
+  file(GLOB sources CONFIGURE_DEPENDS tests/${label}/*.cpp)
+  add_executable(tessera_${label}_tests ${sources})
+  target_link_libraries(tessera_${label}_tests PRIVATE tessera_core GTest::gtest_main CGAL::CGAL)
+  target_compile_definitions(tessera_${label}_tests PRIVATE
+    TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TESSERA_BINARY="$<TARGET_FILE:tessera>")
+  add_dependencies(tessera_${label}_tests tessera)
+  gtest_discover_tests(tessera_${label}_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
+endforeach()
+
+# Includes only point down the layers of docs/architecture.md, and the check does catch one
+# that points up (tests/layering/upward: a core/ header including io/).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DLAYERS=${CMAKE_SOURCE_DIR}/docs/architecture.md
+         -DSOURCES=${CMAKE_SOURCE_DIR}/src/tessera -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layering_catches_an_upward_include
+         COMMAND ${CMAKE_COMMAND} -DLAYERS=${CMAKE_SOURCE_DIR}/docs/architecture.md
+         -DSOURCES=${CMAKE_SOURCE_DIR}/tests/layering/upward
+         -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layering_catches_an_upward_include PROPERTIES PASS_REGULAR_EXPRESSION
+  "core/upward\\.hpp: #include \"tessera/io/snapshot\\.hpp\": core/ may include only the rows below")
+# An install into a temporary prefix, whose command finds its materials library there.
+add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+         -DSOURCE=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/tests/install/check_install.cmake)
+set_tests_properties(layering layering_catches_an_upward_include install PROPERTIES LABELS unit)
 
 if(TESSERA_BENCH)
   find_package(benchmark REQUIRED)

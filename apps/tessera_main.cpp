@@ -1,4 +1,5 @@
-// The `tessera` command line: run a deck, check a deck, export or render a snapshot.
+// The `tessera` command line: run a deck, check a deck, export or render a snapshot, list the
+// materials library; `tessera --version`.
 // Exit status: 0 success, 1 unexpected failure, 2 bad input (deck, file, arguments),
 // 3 the simulation went non-physical (a health check failed), 128 + the signal number (130,
 // 143) when SIGINT or SIGTERM stopped a run after it wrote its checkpoint.
@@ -17,8 +18,8 @@
 #include "tessera/io/csv_export.hpp"
 #include "tessera/io/history_columns.hpp"
 #include "tessera/io/render_snapshot.hpp"
-#include "tessera/io/run_driver.hpp"
 #include "tessera/io/snapshot.hpp"
+#include "tessera/run/run_problem.hpp"
 #include "tessera/setup/deck.hpp"
 #include "tessera/setup/materials_from_deck.hpp"
 
@@ -75,7 +76,7 @@ int check_command(const std::string& deck, const std::vector<std::string>& sets)
   return 0;
 }
 
-// The materials library (data/materials.toml, or $TESSERA_DATA/materials.toml) with each
+// The materials library (setup/data_directory.hpp says where it is found) with each
 // entry's reference density, EOS, sound speed c0, shear modulus G and yield stress Y.
 int materials_command() {
   const MaterialLibrary library = load_material_library(material_library_path());
@@ -108,6 +109,7 @@ extern "C" const char* __lsan_default_options() { return "print_suppressions=0";
 
 int main(int argc, char** argv) {
   CLI::App app{"Tessera: free-Lagrange hydrocode for elastic-plastic solids (Howell & Ball 2002)"};
+  app.set_version_flag("--version", "tessera " TESSERA_VERSION);
   app.require_subcommand(1);
 
   std::string deck, output, snapshot, csv;

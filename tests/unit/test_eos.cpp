@@ -140,7 +140,7 @@ TEST(EosStiffenedGas, TensionLimitClampsPressure) {
 TEST(EosOsborne, BerylliumReferenceSoundSpeedIs8030MetresPerSecond) {
   // c0^2 = a1 / (rho0 e0) in (cm/us)^2; 1 cm/us = 10 km/s.
   const double c0_cm_per_us = std::sqrt(kBeryllium.a1 / (kBeryllium.rho0 * kBeryllium.e0));
-  EXPECT_NEAR(10.0 * c0_cm_per_us, 8.03, 0.005 * 8.03);  // km/s, NUMERICS section 6
+  EXPECT_NEAR(10.0 * c0_cm_per_us, 8.03, 0.005 * 8.03);  // km/s
 
   const Osborne be = beryllium();
   const double c0 = 1e4 * c0_cm_per_us;  // m/s

@@ -1,4 +1,5 @@
-// Exact Riemann solver (Toro ch. 4) for the ideal and the stiffened gas (NUMERICS §9):
+// Exact Riemann solver (Toro ch. 4) for the ideal and the stiffened gas (docs/method.md,
+// "Reference solutions for the tests"):
 // Toro's published star states, the Sod similarity profile, and for the stiffened gas the
 // Rankine-Hugoniot conditions across each computed shock and the isentrope across each fan.
 #include <gtest/gtest.h>
@@ -71,7 +72,7 @@ void expect_in_fan(const ExactGasState& s, double xi, const ExactGasState& head_
 }
 
 TEST(ExactRiemann, SodStarState) {
-  // NUMERICS §9: p* = 0.30313, u* = 0.92745 (Toro Table 4.3, Test 1).
+  // p* = 0.30313, u* = 0.92745 (Toro Table 4.3, Test 1).
   const ExactRiemannProblem sod({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, kGamma);
   EXPECT_NEAR(sod.star_pressure(), 0.30313, 5e-6);
   EXPECT_NEAR(sod.star_velocity(), 0.92745, 5e-6);

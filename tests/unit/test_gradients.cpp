@@ -1,5 +1,5 @@
 // Least-squares gradients and the Barth-Jespersen limiter on a random Voronoi mesh
-// (NUMERICS section 2).
+// (docs/method.md, "Reconstruction and limiting").
 #include <gtest/gtest.h>
 
 #include <random>

@@ -16,7 +16,7 @@
 #include "tessera/diagnostics/material_energies.hpp"
 #include "tessera/diagnostics/totals.hpp"
 #include "tessera/io/history_columns.hpp"
-#include "tessera/io/run_driver.hpp"
+#include "tessera/run/run_problem.hpp"
 #include "tessera/setup/deck.hpp"
 
 namespace tessera {

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "tessera/core/error.hpp"
+#include "tessera/diagnostics/volume_error.hpp"
 #include "tessera/io/csv_export.hpp"
 #include "tessera/io/history.hpp"
 #include "tessera/io/png_render.hpp"

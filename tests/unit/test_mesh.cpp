@@ -1,4 +1,5 @@
-// Voronoi mesh: closure, consistency and independence of particle order (NUMERICS 4-5).
+// Voronoi mesh: closure, consistency and independence of particle order (docs/method.md, "Walls",
+// "Degenerate lattices", "Vertex motion between rebuilds").
 #include <gtest/gtest.h>
 
 #include <algorithm>

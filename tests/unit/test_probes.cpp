@@ -11,8 +11,8 @@
 
 #include "tessera/core/error.hpp"
 #include "tessera/io/probes.hpp"
-#include "tessera/io/run_driver.hpp"
 #include "tessera/io/snapshot.hpp"
+#include "tessera/run/run_problem.hpp"
 #include "tessera/setup/deck.hpp"
 
 namespace tessera {

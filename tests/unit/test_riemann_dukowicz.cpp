@@ -1,6 +1,6 @@
-// Dukowicz two-shock solver (NUMERICS §1) against (i) bisection of its own two wave curves,
-// written here independently of the closed form, (ii) the exact ideal-gas solver, (iii) an
-// exact single shock of a linear U_s = c0 + S u_p Hugoniot, (iv) mirror symmetry.
+// Dukowicz two-shock solver (docs/method.md, "Riemann solver") against (i) bisection of its own two
+// wave curves, written here independently of the closed form, (ii) the exact ideal-gas solver,
+// (iii) an exact single shock of a linear U_s = c0 + S u_p Hugoniot, (iv) mirror symmetry.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,7 +74,7 @@ RiemannSolution bisect_curves(const RiemannSide& l, const RiemannSide& r) {
   return {w, 0.5 * (left_curve(l, w) + right_curve(r, w))};
 }
 
-// Branch by the d / dP conditions of NUMERICS §1.
+// Branch by the d / dP conditions of docs/method.md, "Riemann solver".
 char classify(const RiemannSide& l, const RiemannSide& r) {
   const double BL = l.density * l.hugoniot_slope, BR = r.density * r.hugoniot_slope;
   const double d = left_vertex(l) - right_vertex(r);
@@ -113,7 +113,7 @@ void expect_matches_bisection(const RiemannSide& l, const RiemannSide& r) {
 
 constexpr double kGamma = 1.4;
 
-// Metals, SI: density, bulk sound speed c0, Hugoniot slope S (NUMERICS §1, Table I slopes).
+// Metals, SI: density, bulk sound speed c0, Hugoniot slope S (the paper's Table I).
 struct Metal {
   double density, c0, slope;
 };
@@ -180,7 +180,8 @@ TEST(DukowiczSolver, ShockTubesAgainstExactIdealGasWithinTwoShockError) {
   // Tolerances are the two-shock approximation error, not round-off: the quadratic uses the
   // strong-shock slope A = (gamma+1)/2 where a weak gas wave has (gamma+1)/4, and it continues
   // the parabola for expansions. Each bound sits just above the error this solver makes
-  // (NUMERICS §1: Sod p* = 0.387 against 0.303), so a change in the physics shows.
+  // (docs/method.md, "Riemann solver": Sod p* = 0.387 against 0.303), so a change in the physics
+  // shows.
   struct Case {
     const char* name;
     double rl, ul, pl, rr, ur, pr;

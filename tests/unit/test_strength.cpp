@@ -51,8 +51,9 @@ INSTANTIATE_TEST_SUITE_P(BothCriteria, RadialReturn,
                          });
 
 TEST(YieldCriterion, UniaxialStrainLimitsDifferBySqrtSixFifths) {
-  // Uniaxial strain: s_x = -2 s_y = -2 s_z (NUMERICS section 9). At yield s_x = 2Y/3 with the
-  // full von Mises condition, and sqrt(6/5) times that with the paper's eq. (16).
+  // Uniaxial strain: s_x = -2 s_y = -2 s_z (docs/method.md, "Reference solutions for the
+  // tests"). At yield s_x = 2Y/3 with the full von Mises condition, and sqrt(6/5) times that
+  // with the paper's eq. (16).
   auto s_x_at_yield = [](YieldCriterion c) {
     double a = 2.0e9, b = -1.0e9, xy = 0.0;
     radial_return(c, kYield, kShear, a, b, xy);

@@ -1,7 +1,7 @@
-// Elastic-plastic waves with known answers (section 3.4; NUMERICS section 9): the speeds of
-// elastic longitudinal and shear waves, and the two-wave structure of a uniaxial-strain
-// impact (elastic precursor at the Hugoniot elastic limit, plastic wave behind), for both
-// yield criteria; energy conservation with plastic work; first versus second order.
+// Elastic-plastic waves with known answers (section 3.4; docs/method.md, "Reference solutions for
+// the tests"): the speeds of elastic longitudinal and shear waves, and the two-wave structure of a
+// uniaxial-strain impact (elastic precursor at the Hugoniot elastic limit, plastic wave behind),
+// for both yield criteria; energy conservation with plastic work; first versus second order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -123,7 +123,7 @@ TEST(ElasticWaves, PlaneShearWaveTravelsAtTheShearSpeed) {
 
 struct ImpactCase {
   const char* criterion;
-  double hel;  // analytic Hugoniot elastic limit [Pa], NUMERICS section 9
+  double hel;  // analytic Hugoniot elastic limit [Pa] (docs/method.md)
 };
 
 class FlyerPlate : public ::testing::TestWithParam<ImpactCase> {};

@@ -15,8 +15,8 @@
 #include <numbers>
 
 #include "tessera/core/domain.hpp"
-#include "tessera/core/material.hpp"
 #include "tessera/eos/ideal_gas.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/solver/simulation.hpp"
 
 namespace tessera {

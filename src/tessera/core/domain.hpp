@@ -1,6 +1,6 @@
 #pragma once
 // The rectangular computational domain. Its four sides are reflective walls, made by mirror
-// ghost particles (NUMERICS section 5).
+// ghost particles (docs/method.md, "Walls").
 
 namespace tessera {
 

@@ -19,21 +19,17 @@ void Particles::move_particle(std::size_t from, std::size_t to) {
 
 void Particles::add(double px, double py, double pu, double pv, double pmass, double pdensity,
                     double pinternal_energy, int pmaterial, bool pvoid) {
-  x.push_back(px);
-  y.push_back(py);
-  u.push_back(pu);
-  v.push_back(pv);
-  mass.push_back(pmass);
-  density.push_back(pdensity);
-  internal_energy.push_back(pinternal_energy);
-  pressure.push_back(0.0);
-  sound_speed.push_back(0.0);
-  deviatoric_xx.push_back(0.0);
-  deviatoric_yy.push_back(0.0);
-  deviatoric_xy.push_back(0.0);
-  plastic_strain.push_back(0.0);
-  material.push_back(pmaterial);
-  is_void.push_back(pvoid ? 1 : 0);
+  const std::size_t i = size();
+  resize(i + 1);  // every array, the new entries 0
+  x[i] = px;
+  y[i] = py;
+  u[i] = pu;
+  v[i] = pv;
+  mass[i] = pmass;
+  density[i] = pdensity;
+  internal_energy[i] = pinternal_energy;
+  material[i] = pmaterial;
+  is_void[i] = pvoid ? 1 : 0;
 }
 
 }  // namespace tessera

@@ -1,6 +1,7 @@
 #include "tessera/diagnostics/volume_error.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace tessera {
@@ -8,6 +9,14 @@ namespace tessera {
 double volume_error(const Mesh& mesh, const Particles& particles, int cell) {
   const double thermodynamic = particles.volume(cell);
   return (mesh.cell_area[cell] - thermodynamic) / thermodynamic;
+}
+
+std::vector<double> volume_errors(const Particles& particles, const Mesh& mesh) {
+  assert(mesh.cell_area.size() == particles.size());
+  std::vector<double> errors(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    errors[i] = volume_error(mesh, particles, static_cast<int>(i));
+  return errors;
 }
 
 double largest_surface_volume_error(const Mesh& mesh, const Particles& particles) {

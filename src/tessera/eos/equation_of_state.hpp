@@ -27,7 +27,8 @@ class EquationOfState {
   virtual double min_pressure() const { return -std::numeric_limits<double>::infinity(); }
 
   // Slope A of the shock Hugoniot used by the Dukowicz Riemann solver when the material does
-  // not give one: (gamma + 1)/2, the strong-shock limit of a gas (NUMERICS section 1).
+  // not give one: (gamma + 1)/2, the strong-shock limit of a gas (docs/method.md, "Riemann
+  // solver").
   virtual double default_hugoniot_slope() const = 0;
 };
 

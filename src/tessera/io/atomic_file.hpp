@@ -27,4 +27,8 @@ void write_atomically(const std::filesystem::path& path, const char* what, Write
   }
 }
 
+// Writes `text` as the whole file `path`, atomically as above.
+void write_text_atomically(const std::filesystem::path& path, const char* what,
+                           const std::string& text);
+
 }  // namespace tessera

@@ -84,7 +84,7 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_vector(file, "/particles/is_void", s.particles.is_void);
 
   create_group(file, "/mesh");
-  Handle mesh(H5Gopen2(file, "/mesh", H5P_DEFAULT), H5Gclose, "open group /mesh");
+  Handle mesh = open_group(file, "/mesh");
   write_attribute(mesh, "n_cells", static_cast<long>(s.mesh.n_cells));
   for (const auto& [name, member] : kMeshDoubles)
     write_vector(file, fmt::format("/mesh/{}", name), s.mesh.*member);
@@ -100,7 +100,7 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
 
   const OutputProgress& o = checkpoint.output;
   create_group(file, "/output");
-  Handle output(H5Gopen2(file, "/output", H5P_DEFAULT), H5Gclose, "open group /output");
+  Handle output = open_group(file, "/output");
   write_attribute(output, "next_history", o.next_history);
   write_attribute(output, "next_snapshot", o.next_snapshot);
   write_attribute(output, "next_checkpoint", o.next_checkpoint);
@@ -117,14 +117,6 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
                column_of<long>(o.snapshots, &Snapshot::vertices));
   write_vector(file, "/output/snapshot_topology",
                column_of<long>(o.snapshots, &Snapshot::topology_length));
-}
-
-template <class T>
-std::vector<T> read_sized(hid_t file, const std::string& name, std::size_t count) {
-  std::vector<T> data = read_vector<T>(file, name);
-  if (data.size() != count)
-    throw std::runtime_error(fmt::format("{} holds {} entries, not {}", name, data.size(), count));
-  return data;
 }
 
 Checkpoint read_file(hid_t file) {
@@ -145,11 +137,11 @@ Checkpoint read_file(hid_t file) {
 
   const std::size_t n = read_vector<double>(file, "/particles/x").size();
   for (const auto& [name, member] : kParticleArrays)
-    s.particles.*member = read_sized<double>(file, fmt::format("/particles/{}", name), n);
-  s.particles.material = read_sized<int>(file, "/particles/material", n);
-  s.particles.is_void = read_sized<std::uint8_t>(file, "/particles/is_void", n);
+    s.particles.*member = read_vector<double>(file, fmt::format("/particles/{}", name), n);
+  s.particles.material = read_vector<int>(file, "/particles/material", n);
+  s.particles.is_void = read_vector<std::uint8_t>(file, "/particles/is_void", n);
 
-  Handle mesh(H5Gopen2(file, "/mesh", H5P_DEFAULT), H5Gclose, "open group /mesh");
+  Handle mesh = open_group(file, "/mesh");
   s.mesh.n_cells = static_cast<std::size_t>(read_attribute<long>(mesh, "n_cells"));
   if (s.mesh.n_cells != n) throw std::runtime_error("/mesh does not have one cell per particle");
   for (const auto& [name, member] : kMeshDoubles)
@@ -160,11 +152,11 @@ Checkpoint read_file(hid_t file) {
     s.mesh.*member = read_vector<std::uint8_t>(file, fmt::format("/mesh/{}", name));
   s.mesh.vertex_constraint =
       constraints_from_codes(read_vector<std::uint8_t>(file, "/mesh/vertex_constraint"));
-  s.points.x = read_sized<double>(file, "/points/x", s.mesh.n_points());
-  s.points.y = read_sized<double>(file, "/points/y", s.mesh.n_points());
+  s.points.x = read_vector<double>(file, "/points/x", s.mesh.n_points());
+  s.points.y = read_vector<double>(file, "/points/y", s.mesh.n_points());
 
   OutputProgress& o = checkpoint.output;
-  Handle output(H5Gopen2(file, "/output", H5P_DEFAULT), H5Gclose, "open group /output");
+  Handle output = open_group(file, "/output");
   o.next_history = read_attribute<double>(output, "next_history");
   o.next_snapshot = read_attribute<double>(output, "next_snapshot");
   o.next_checkpoint = read_attribute<double>(output, "next_checkpoint");
@@ -174,10 +166,10 @@ Checkpoint read_file(hid_t file) {
   o.initial_total_energy = read_attribute<double>(output, "initial_total_energy");
   o.largest_surface_volume_error = read_attribute<double>(output, "largest_surface_volume_error");
   const auto times = read_vector<double>(file, "/output/snapshot_time");
-  const auto steps = read_sized<long>(file, "/output/snapshot_step", times.size());
-  const auto cells = read_sized<long>(file, "/output/snapshot_cells", times.size());
-  const auto vertices = read_sized<long>(file, "/output/snapshot_vertices", times.size());
-  const auto topology = read_sized<long>(file, "/output/snapshot_topology", times.size());
+  const auto steps = read_vector<long>(file, "/output/snapshot_step", times.size());
+  const auto cells = read_vector<long>(file, "/output/snapshot_cells", times.size());
+  const auto vertices = read_vector<long>(file, "/output/snapshot_vertices", times.size());
+  const auto topology = read_vector<long>(file, "/output/snapshot_topology", times.size());
   for (std::size_t k = 0; k < times.size(); ++k)
     o.snapshots.push_back({times[k], steps[k], cells[k], vertices[k], topology[k]});
   return checkpoint;

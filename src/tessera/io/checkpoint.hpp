@@ -20,7 +20,7 @@
 
 namespace tessera {
 
-// Where the run driver's outputs stand: enough to carry on writing them as if uninterrupted.
+// Where a run's outputs stand: enough to carry on writing them as if uninterrupted.
 struct OutputProgress {
   // The schedule [s], not clipped to the end time, so a run continued to a later end time
   // lands on the same output times as one run straight through.

@@ -1,25 +1,16 @@
 #include "tessera/io/csv_export.hpp"
 
-#include "tessera/io/atomic_file.hpp"
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <iterator>
-#include <stdexcept>
 #include <string>
-#include <system_error>
 
 #include <fmt/format.h>
 
-#include "tessera/core/error.hpp"
+#include "tessera/io/atomic_file.hpp"
 #include "tessera/strength/yield_criterion.hpp"
 
 namespace tessera {
 
 namespace {
-
-namespace fs = std::filesystem;
-
 
 std::string particle_table(const SnapshotData& snapshot) {
   const Particles& p = snapshot.particles;
@@ -40,19 +31,10 @@ std::string particle_table(const SnapshotData& snapshot) {
   return table;
 }
 
-void write_text_file(const fs::path& path, const std::string& text) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) throw std::runtime_error(std::strerror(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  if (std::fclose(file) != 0 || !written) throw std::runtime_error(std::strerror(errno));
-}
-
 }  // namespace
 
 void export_particles_csv(const SnapshotData& snapshot, const std::filesystem::path& path) {
-  const std::string table = particle_table(snapshot);
-  write_atomically(path, "particle table",
-                   [&](const fs::path& temporary) { write_text_file(temporary, table); });
+  write_text_atomically(path, "particle table", particle_table(snapshot));
 }
 
 }  // namespace tessera

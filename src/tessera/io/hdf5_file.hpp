@@ -1,9 +1,12 @@
 #pragma once
-// Small RAII plumbing over the HDF5 C API for Tessera's own files (checkpoints): handles that
-// close themselves, and whole one-dimensional datasets and scalar attributes of a few types.
-// Failures throw Hdf5Failure naming what was being done.
+// Small RAII plumbing over the HDF5 C API for Tessera's own files (snapshots, checkpoints):
+// handles that close themselves; whole datasets of numbers (any shape, little-endian, fixed
+// width) and of fixed-length strings; scalar attributes. Every failure throws
+// std::runtime_error (Hdf5Failure when HDF5 itself failed, naming what was being done and
+// HDF5's most specific reason), which the callers turn into an InputError naming the file.
 #include <hdf5.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -14,8 +17,7 @@ namespace tessera::hdf5 {
 
 class Hdf5Failure : public std::runtime_error {
  public:
-  explicit Hdf5Failure(const std::string& action)
-      : std::runtime_error("HDF5 could not " + action) {}
+  explicit Hdf5Failure(const std::string& action);
 };
 
 inline void check(herr_t status, const std::string& action) {
@@ -42,7 +44,7 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
-// Memory and little-endian file types of a C++ element type.
+// In-memory and on-disk (little-endian, fixed width) types of a C++ element type.
 template <class T>
 struct Type;
 template <>
@@ -66,27 +68,26 @@ struct Type<std::uint8_t> {
   static hid_t file() { return H5T_STD_U8LE; }
 };
 
-inline Handle create_file(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // report through exceptions, not stderr
-  return Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                "create the file");
-}
+// Both report through exceptions, never by printing HDF5's error stack to stderr.
+Handle create_file(const std::string& path);  // truncates
+Handle open_file(const std::string& path);    // read-only
 
-inline Handle open_file(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
-                "open it as an HDF5 file");
-}
+void create_group(hid_t file, const std::string& name);
+Handle open_group(hid_t file, const std::string& name);
 
-inline void create_group(hid_t file, const std::string& name) {
-  Handle group(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-               "create group " + name);
-}
+// Whether `name` (an absolute path such as /fields/x) exists, its parent groups included.
+bool has_object(hid_t file, const std::string& name);
+Handle open_dataset(hid_t file, const std::string& name);  // throws when there is none
+std::vector<hsize_t> dataset_dims(hid_t set, const std::string& name);
+
+// A fixed-length, null-padded string type of `width` characters (at least 1).
+Handle string_type(std::size_t width);
 
 template <class T>
-void write_vector(hid_t file, const std::string& name, const std::vector<T>& data) {
-  const hsize_t count = data.size();
-  Handle space(H5Screate_simple(1, &count, nullptr), H5Sclose, "create the dataspace of " + name);
+void write_array(hid_t file, const std::string& name, const std::vector<T>& data,
+                 const std::vector<hsize_t>& dims) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
+               "create the dataspace of " + name);
   Handle set(H5Dcreate2(file, name.c_str(), Type<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT,
                         H5P_DEFAULT),
              H5Dclose, "create dataset " + name);
@@ -96,21 +97,51 @@ void write_vector(hid_t file, const std::string& name, const std::vector<T>& dat
 }
 
 template <class T>
-std::vector<T> read_vector(hid_t file, const std::string& name) {
-  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
-    throw std::runtime_error("it has no dataset " + name);
-  Handle set(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, "open " + name);
-  Handle space(H5Dget_space(set), H5Sclose, "get the dataspace of " + name);
-  if (H5Sget_simple_extent_ndims(space) != 1)
-    throw std::runtime_error(name + " is not one-dimensional");
-  hsize_t count = 0;
-  check(H5Sget_simple_extent_dims(space, &count, nullptr), "get the size of " + name);
+void write_vector(hid_t file, const std::string& name, const std::vector<T>& data) {
+  write_array(file, name, data, {data.size()});
+}
+
+void write_strings(hid_t file, const std::string& name, const std::vector<std::string>& strings);
+
+// All `count` values of an open dataset.
+template <class T>
+std::vector<T> read_values(hid_t set, const std::string& name, std::size_t count) {
   std::vector<T> data(count);
   if (count > 0)
     check(H5Dread(set, Type<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
           "read " + name);
   return data;
 }
+
+// A whole dataset of any shape, flattened.
+template <class T>
+std::vector<T> read_flattened(hid_t file, const std::string& name) {
+  Handle set = open_dataset(file, name);
+  std::size_t count = 1;
+  for (hsize_t extent : dataset_dims(set, name)) count *= extent;
+  return read_values<T>(set, name, count);
+}
+
+// A one-dimensional dataset.
+template <class T>
+std::vector<T> read_vector(hid_t file, const std::string& name) {
+  Handle set = open_dataset(file, name);
+  const std::vector<hsize_t> dims = dataset_dims(set, name);
+  if (dims.size() != 1) throw std::runtime_error(name + " is not one-dimensional");
+  return read_values<T>(set, name, dims[0]);
+}
+
+// A one-dimensional dataset of `count` entries.
+template <class T>
+std::vector<T> read_vector(hid_t file, const std::string& name, std::size_t count) {
+  std::vector<T> data = read_vector<T>(file, name);
+  if (data.size() != count)
+    throw std::runtime_error(name + " holds " + std::to_string(data.size()) + " entries, not " +
+                             std::to_string(count));
+  return data;
+}
+
+std::vector<std::string> read_strings(hid_t file, const std::string& name);
 
 template <class T>
 void write_attribute(hid_t object, const std::string& name, T value) {
@@ -120,6 +151,8 @@ void write_attribute(hid_t object, const std::string& name, T value) {
       H5Aclose, "create attribute " + name);
   check(H5Awrite(attribute, Type<T>::memory(), &value), "write attribute " + name);
 }
+
+void write_attribute(hid_t object, const std::string& name, const std::string& value);
 
 template <class T>
 T read_attribute(hid_t object, const std::string& name) {
@@ -131,5 +164,8 @@ T read_attribute(hid_t object, const std::string& name) {
   check(H5Aread(attribute, Type<T>::memory(), &value), "read attribute " + name);
   return value;
 }
+
+// A fixed-length string attribute, or "" when there is none (or it is not one).
+std::string read_string_attribute_or_empty(hid_t object, const std::string& name);
 
 }  // namespace tessera::hdf5

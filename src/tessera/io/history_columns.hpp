@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
 #include "tessera/diagnostics/material_energies.hpp"
 #include "tessera/io/history.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/solver/inflow_spec.hpp"
 
 namespace tessera {

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "tessera/core/particles.hpp"
-#include "tessera/io/output_control.hpp"
-#include "tessera/io/particle_fields.hpp"
+#include "tessera/diagnostics/particle_fields.hpp"
+#include "tessera/problem/output_control.hpp"
 
 namespace tessera {
 

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
-#include "tessera/io/particle_fields.hpp"
+#include "tessera/diagnostics/particle_fields.hpp"
 #include "tessera/io/snapshot.hpp"
 
 namespace tessera {

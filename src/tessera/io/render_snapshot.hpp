@@ -8,8 +8,8 @@
 
 namespace tessera {
 
-// `field` is a name of io/particle_fields.hpp. `options` says how to draw (size, log scale,
-// mesh, contours); the title, unit, void cells and materials come from the snapshot. Throws
+// `field` is a name of diagnostics/particle_fields.hpp. `options` says how to draw (size, log
+// scale, mesh, contours); the title, unit, void cells and materials come from the snapshot. Throws
 // InputError naming the field (and the allowed names) or the file when it cannot.
 void render_snapshot_png(const std::filesystem::path& snapshot, const std::string& field,
                          const std::filesystem::path& png, RenderOptions options);

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
 #include "tessera/io/cell_polygons.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/mesh/mesh.hpp"
 
 namespace tessera {
@@ -42,9 +42,6 @@ struct SnapshotInfo {
   std::size_t n_vertices = 0;
   std::size_t topology_length = 0;  // entries of /mesh/topology
 };
-
-// Relative volumetric error of each cell, (V_geom - m/rho) / (m/rho), eq. (46).
-std::vector<double> volume_errors(const Particles& particles, const Mesh& mesh);
 
 // Writes the snapshot to a temporary file next to `path` and renames it into place, so a crash
 // never leaves a half-written snapshot. Throws InputError naming the file on failure.

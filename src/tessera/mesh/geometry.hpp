@@ -1,7 +1,7 @@
 #pragma once
-// Mesh geometry between rebuilds (NUMERICS section 4): ghost positions from their sources,
-// Voronoi vertices carried by the motion of their Delaunay triangles, and face lengths,
-// normals, midpoints and cell areas recomputed from the vertices.
+// Mesh geometry between rebuilds (docs/method.md, "Vertex motion between rebuilds"): ghost
+// positions from their sources, Voronoi vertices carried by the motion of their Delaunay triangles,
+// and face lengths, normals, midpoints and cell areas recomputed from the vertices.
 #include <cstdint>
 #include <span>
 #include <vector>

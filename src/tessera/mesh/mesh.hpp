@@ -2,7 +2,7 @@
 // The Voronoi mesh as plain arrays (DESIGN: CGAL stays inside mesh/voronoi_builder.cpp).
 //
 // Points 0..n_cells-1 are the particles, one cell each. Points n_cells..n_points-1 are mirror
-// ghosts of particles across the reflective walls (NUMERICS section 5); ghosts have no cells.
+// ghosts of particles across the reflective walls (docs/method.md, "Walls"); ghosts have no cells.
 // Faces are stored once; face_left is always a real cell, face_right a real cell or a ghost
 // (a wall face). The unit normal points from left to right, and the face runs from vertex a to
 // vertex b counter-clockwise around the left cell, so n = (dy, -dx) / length with (dx, dy) = b-a.
@@ -42,7 +42,7 @@ struct Mesh {
 
   // Voronoi vertices. Between rebuilds vertex v sits at sum_j vertex_weight[3v+j] * x(point
   // vertex_point[3v+j]): the circumcentre of its Delaunay triangle carried by the affine motion
-  // of the triangle's three points (NUMERICS section 4).
+  // of the triangle's three points (docs/method.md, "Vertex motion between rebuilds").
   std::vector<double> vertex_x, vertex_y;
   std::vector<int> vertex_point;       // 3 per vertex
   std::vector<double> vertex_weight;   // 3 per vertex, summing to 1

@@ -60,7 +60,7 @@ void add_ghost(Mesh& mesh, int source, bool flip_x, double mirror_x, bool flip_y
 }
 
 // Mirror images across each wall of every particle within `band` of it; double images at the
-// corners (NUMERICS section 5).
+// corners (docs/method.md, "Walls").
 void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh) {
   mesh.ghost_source.clear();
   mesh.ghost_flip_x.clear();

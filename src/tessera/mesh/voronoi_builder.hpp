@@ -1,6 +1,6 @@
 #pragma once
 // Builds the Voronoi mesh of the particles inside the walled box (paper section 3.1;
-// NUMERICS sections 4 and 5). The only translation unit that sees CGAL.
+// docs/method.md, "Walls" and "Degenerate lattices"). The only translation unit that sees CGAL.
 #include <memory>
 
 #include "tessera/core/domain.hpp"

@@ -1,8 +1,8 @@
 #pragma once
-// Barth-Jespersen slope limiter on the Voronoi mesh (NUMERICS section 2, our choice of the
-// MUSCL limiter the paper leaves to Ball [2]): the factor psi in [0, 1] such that the
-// reconstruction phi_c + psi grad phi . (x_mid - x_c) at every face midpoint stays within the
-// range of phi over the cell and its coupled neighbours.
+// Barth-Jespersen slope limiter on the Voronoi mesh (docs/method.md, "Reconstruction and
+// limiting": our choice of the MUSCL limiter the paper leaves to Ball [2]): the factor psi in
+// [0, 1] such that the reconstruction phi_c + psi grad phi . (x_mid - x_c) at every face
+// midpoint stays within the range of phi over the cell and its coupled neighbours.
 #include <cstdint>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Cell-centred values extended to the mirror ghosts (NUMERICS section 5): scalars are copied
+// Cell-centred values extended to the mirror ghosts (docs/method.md, "Walls"): scalars are copied
 // from the source particle; a velocity component normal to the mirror changes sign.
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Cell gradients by least squares over the face neighbours, each squared error weighted by
-// the shared face length S_k (paper eqs 32, 37-38; NUMERICS section 2):
+// the shared face length S_k (paper eqs 32, 37-38; docs/method.md, "Reconstruction and limiting"):
 //   M = sum_k S_k d_k d_k^T,  b = sum_k S_k (phi_k - phi_c) d_k,  grad phi_c = M^-1 b,
 // with d_k = x_k - x_c. Exact for linear fields. Only faces marked coupled take part, so solid
 // and void cells never see each other (section 3.5, criterion i).

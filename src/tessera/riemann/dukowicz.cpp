@@ -8,14 +8,15 @@ namespace tessera {
 
 namespace {
 
-// sqrt with its argument clamped at 0 (NUMERICS §1): round-off can push it just below.
+// sqrt with its argument clamped at 0 (docs/method.md, "Riemann solver"): round-off can push it
+// just below.
 double clamped_sqrt(double argument) { return std::sqrt(std::max(0.0, argument)); }
 
 // One side's wave curve p_k(w), a parabola reflected at its extremum (w_vertex, p_vertex):
 //   left:  p_L(w) = PLMIN - BL |w - WMAX| (w - WMAX)   (decreasing in w)
 //   right: p_R(w) = PRMIN + BR |w - WMIN| (w - WMIN)   (increasing in w)
 // For w on the compressive side of the vertex this is p_k + rho_k (a_k + A_k|w - u_k|)|w - u_k|
-// (Dukowicz 1985; NUMERICS §1).
+// (Dukowicz 1985; docs/method.md, "Riemann solver").
 struct WaveCurve {
   double curvature;  // B_k = rho_k A_k
   double w_vertex;   // WMAX (left), WMIN (right)
@@ -43,8 +44,8 @@ double right_pressure(const WaveCurve& c, double w) {
 }
 
 // Which part of each curve the root lies on, known before solving because p_R - p_L is
-// monotone (NUMERICS §1): A neither curve reflected (WMIN <= u* <= WMAX), B both
-// (WMAX <= u* <= WMIN), C the left one (u* > WMAX), D the right one (u* < WMIN).
+// monotone (docs/method.md, "Riemann solver"): A neither curve reflected (WMIN <= u* <= WMAX), B
+// both (WMAX <= u* <= WMIN), C the left one (u* > WMAX), D the right one (u* < WMIN).
 enum class Branch { A, B, C, D };
 
 Branch classify(double d, double dP, double BL, double BR) {
@@ -74,14 +75,14 @@ RiemannSolution DukowiczSolver::solve(const RiemannSide& left, const RiemannSide
   const WaveCurve cl = left_curve(left), cr = right_curve(right);
   const double BL = cl.curvature, BR = cr.curvature;
   const double WMAX = cl.w_vertex, WMIN = cr.w_vertex;
-  const double d = WMAX - WMIN;                 // NUMERICS §1
+  const double d = WMAX - WMIN;
   const double dP = cl.p_vertex - cr.p_vertex;  // PLMIN - PRMIN
 
-  // u* solves BR |x| x + BL |x - d| (x - d) = dP with x = u* - WMIN. NUMERICS §1 gives the
-  // root x of each branch; here the same roots are written as y = x - d/2, the offset of u*
-  // from the midpoint of WMIN and WMAX (same square roots, same algebra shifted by d/2).
-  // Then a mirrored pair of states (dP = 0, BL = BR, WMIN = -WMAX) gives y = 0 and u* = 0
-  // exactly, where WMIN + x would leave a round-off residue.
+  // u* solves BR |x| x + BL |x - d| (x - d) = dP with x = u* - WMIN. docs/method.md
+  // ("Riemann solver") gives the root x of each branch; here the same roots are written as
+  // y = x - d/2, the offset of u* from the midpoint of WMIN and WMAX (same square roots, same
+  // algebra shifted by d/2). Then a mirrored pair of states (dP = 0, BL = BR, WMIN = -WMAX)
+  // gives y = 0 and u* = 0 exactly, where WMIN + x would leave a round-off residue.
   const double h = 0.5 * d;
   double y = 0.0;
   switch (classify(d, dP, BL, BR)) {
@@ -106,7 +107,7 @@ RiemannSolution DukowiczSolver::solve(const RiemannSide& left, const RiemannSide
   }
 
   const double u_star = 0.5 * (WMIN + WMAX) + y;  // = WMIN + x
-  // p* = average of both curves at u* (NUMERICS §1): they agree up to round-off.
+  // p* = average of both curves at u*: they agree up to round-off.
   const double p_star = 0.5 * (right_pressure(cr, u_star) + left_pressure(cl, u_star));
   return {u_star, p_star};
 }

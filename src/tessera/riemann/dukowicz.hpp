@@ -1,5 +1,6 @@
 #pragma once
-// Dukowicz's two-shock Riemann solver (Dukowicz, J. Comput. Phys. 61, 1985; NUMERICS §1):
+// Dukowicz's two-shock Riemann solver (Dukowicz, J. Comput. Phys. 61, 1985; docs/method.md,
+// "Riemann solver"):
 // each side's wave is one quadratic in the contact velocity, reflected at its extremum so
 // that it stays monotone, and the contact state is the intersection of the two curves,
 // found in closed form (no iteration). p* is not clamped at a tension limit: the caller

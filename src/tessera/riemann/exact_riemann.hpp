@@ -1,9 +1,9 @@
 #pragma once
 // Exact Riemann solver for the stiffened gas in Toro's form p = (gamma - 1) rho e - gamma p_inf
 // (an ideal gas when p_inf = 0), after Toro, "Riemann Solvers and Numerical Methods for Fluid
-// Dynamics", ch. 4, with p + p_inf in place of p throughout (NUMERICS §9). A reference for
-// tests: star state by Newton iteration on Toro's pressure function, and the full similarity
-// solution (shocks, rarefaction fans, contact) by sample().
+// Dynamics", ch. 4, with p + p_inf in place of p throughout (docs/method.md, "Reference solutions
+// for the tests"). A reference for tests: star state by Newton iteration on Toro's pressure
+// function, and the full similarity solution (shocks, rarefaction fans, contact) by sample().
 namespace tessera {
 
 struct ExactGasState {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tessera/setup/problem.hpp"
+#include "tessera/problem/problem.hpp"
 
 namespace tessera {
 

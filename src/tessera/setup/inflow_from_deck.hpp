@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "tessera/core/domain.hpp"
-#include "tessera/core/material.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/setup/deck_reader.hpp"
 #include "tessera/solver/inflow_spec.hpp"
 

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "tessera/core/error.hpp"
+#include "tessera/setup/data_directory.hpp"
 
 namespace tessera {
 
@@ -26,11 +26,7 @@ const toml::table* MaterialLibrary::entry(std::string_view name) const {
   return entries.get_as<toml::table>(name);
 }
 
-std::filesystem::path material_library_path() {
-  const char* data = std::getenv("TESSERA_DATA");
-  const std::filesystem::path directory = data != nullptr && *data != '\0' ? data : TESSERA_DATA_DIR;
-  return directory / "materials.toml";
-}
+std::filesystem::path material_library_path() { return data_directory() / "materials.toml"; }
 
 MaterialLibrary load_material_library(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,8 +1,7 @@
 #pragma once
 // The materials library (data/materials.toml): named materials a deck uses by
-// `library = "<name>"` inside a [[material]] table. The file is found in the directory named
-// by the environment variable TESSERA_DATA, else in the source tree's data/ directory
-// (TESSERA_DATA_DIR, set at build time).
+// `library = "<name>"` inside a [[material]] table: materials.toml in the data directory
+// (setup/data_directory.hpp).
 #include <filesystem>
 #include <memory>
 #include <string>

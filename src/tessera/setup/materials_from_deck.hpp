@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tessera/core/material.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/setup/deck_reader.hpp"
 #include "tessera/setup/material_library.hpp"
 

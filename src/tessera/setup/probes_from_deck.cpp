@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "tessera/io/particle_fields.hpp"
+#include "tessera/diagnostics/particle_fields.hpp"
 
 namespace tessera {
 

@@ -6,7 +6,7 @@
 #include <toml++/toml.h>
 
 #include "tessera/core/domain.hpp"
-#include "tessera/io/output_control.hpp"
+#include "tessera/problem/output_control.hpp"
 #include "tessera/setup/deck_reader.hpp"
 
 namespace tessera {

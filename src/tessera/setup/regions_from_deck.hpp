@@ -2,8 +2,8 @@
 // The deck's [[region]] tables -> initial particles (positions, mass, density, energy,
 // velocity, material), by the fill rule of setup/regions.hpp.
 #include "tessera/core/domain.hpp"
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/setup/deck_reader.hpp"
 
 namespace tessera {

@@ -17,7 +17,7 @@ StrengthState strength_state(const Particles& p, long i) {
 }
 
 // Hooke's law for the deviator (eq. 24) over dt plus the rotation correction delta (eqs 31,
-// 42). delta is already an increment over the step and is added once (NUMERICS section 7).
+// 42). delta is already an increment over the step and is added once (docs/method.md, "Strength").
 StressIncrement elastic_increment(double dt, double mu, double u_x, double u_y, double v_x,
                                   double v_y, double s_xx, double s_yy, double s_xy) {
   const double volumetric = u_x + v_y;                                     // eq. (32)

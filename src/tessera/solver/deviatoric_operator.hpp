@@ -4,8 +4,9 @@
 //      (eqs 31-35);
 //   2. the strength flux: least-squares gradients of s_bar, edge-interpolated stresses at each
 //      face midpoint (37-38), their average (36), and the face traction tau = s_avg n with its
-//      work at the face velocity w = u* n + u_tt t (39-41, in the Cartesian form of NUMERICS
-//      section 7); one flux per face, applied to both cells with opposite signs;
+//      work at the face velocity w = u* n + u_tt t (39-41, in the Cartesian form of
+//      docs/method.md, "The updates in per-particle form"); one flux per face, applied to both
+//      cells with opposite signs;
 //   3. the definitive stress from time-centred strain rates and rotation (42-43), returned
 //      radially onto the yield surface (44); equivalent plastic strain accumulated.
 // Materials without strength carry zero deviatoric stress; faces between void and material
@@ -14,8 +15,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/cell_coupling.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The hydrodynamic operator, U^n -> U~ (paper section 3.3, eqs 27-30), in the per-particle
-// form of NUMERICS section 7, with the geometry of level n:
+// form of docs/method.md ("The updates in per-particle form"), geometry of level n:
 //   V~   = V^n + dt sum_k u*_k S_k                      (29)
 //   m u~ = m u^n - dt sum_k p*_k n_k S_k                (27, momentum)
 //   m E~ = m E^n - dt sum_k p*_k u*_k S_k               (27, energy)
@@ -16,8 +16,8 @@
 #include <memory>
 #include <vector>
 
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/riemann/riemann_solver.hpp"

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "tessera/core/domain.hpp"
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/inflow_spec.hpp"
 

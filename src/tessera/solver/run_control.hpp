@@ -31,7 +31,7 @@ struct VoidControl {
 
 struct RunControl {
   double end_time = 0.0;            // [s]
-  double cfl = 0.4;                 // Courant number (NUMERICS section 3)
+  double cfl = 0.4;                 // Courant number (docs/method.md, "Timestep")
   int mesh_rebuild_every = 1;       // N_recon (section 3.1)
   Reconstruction reconstruction = Reconstruction::muscl;
   std::string riemann_solver = "dukowicz";

@@ -83,7 +83,7 @@ void Simulation::rebuild_mesh() {
 }
 
 // The fastest wave of each particle: the longitudinal elastic wave, c_L^2 = c^2 + 4 G / (3 rho)
-// (NUMERICS section 3), the sound speed for a fluid.
+// (docs/method.md, "Timestep"), the sound speed for a fluid.
 void Simulation::update_signal_speed() {
   const std::size_t n = particles_.size();
   signal_speed_.resize(n);

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "tessera/core/domain.hpp"
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/material/material.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"

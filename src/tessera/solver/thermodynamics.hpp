@@ -1,8 +1,8 @@
 #pragma once
 // Evaluates the equation of state of every particle: pressure and sound speed from density
 // and specific internal energy.
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/material/material.hpp"
 
 namespace tessera {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The stable timestep (NUMERICS section 3, our choice):
+// The stable timestep (docs/method.md, "Timestep (choice)"):
 //   dt = CFL min_i h_i / (c_i + |du|_i)
 // with h_i = 2 V_i / P_i (twice the cell area over its perimeter: half the spacing on square
 // and hexagonal lattices, small on slivers, but not small when two particles come close inside

@@ -1,6 +1,6 @@
 #pragma once
-// The von Mises yield condition and Wilkins' radial return (paper eqs 16 and 44; NUMERICS
-// section 7). Two forms of the condition, chosen per material:
+// The von Mises yield condition and Wilkins' radial return (paper eqs 16 and 44; docs/method.md,
+// "Strength"). Two forms of the condition, chosen per material:
 //   paper:                  s_x^2 + s_y^2 + 2 s_xy^2 <= (2/3) Y^2, eq. (16) as printed;
 //   plane_strain_von_mises: s_x^2 + s_y^2 + s_z^2 + 2 s_xy^2 <= (2/3) Y^2, s_z = -(s_x + s_y),
 // the full von Mises condition of a plane-strain deviator (docs/method.md).

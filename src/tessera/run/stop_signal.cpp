@@ -1,4 +1,4 @@
-#include "tessera/io/stop_signal.hpp"
+#include "tessera/run/stop_signal.hpp"
 
 #include <csignal>
 

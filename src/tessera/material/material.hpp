@@ -15,7 +15,7 @@ namespace tessera {
 struct Material {
   std::string name;
   std::shared_ptr<const EquationOfState> eos;
-  double hugoniot_slope = 1.0;  // A in the Dukowicz solver (NUMERICS section 1)
+  double hugoniot_slope = 1.0;  // A in the Dukowicz solver (docs/method.md, "Riemann solver")
   // Strength (section 2.2); none for a fluid.
   std::shared_ptr<const StrengthModel> strength;
   YieldCriterion yield_criterion = YieldCriterion::paper;

@@ -1,4 +1,4 @@
-#include "tessera/io/particle_fields.hpp"
+#include "tessera/diagnostics/particle_fields.hpp"
 
 #include <array>
 

@@ -6,7 +6,7 @@
 namespace tessera {
 
 // A Lagrangian probe: it follows the particle nearest `position` at t = 0 and records the
-// named fields (io/particle_fields.hpp) at every history row.
+// named fields (diagnostics/particle_fields.hpp) at every history row.
 struct ProbeSpec {
   std::string name;
   double x = 0.0, y = 0.0;  // [m], where the probe starts

@@ -7,7 +7,7 @@
 #include <iosfwd>
 #include <optional>
 
-#include "tessera/setup/problem.hpp"
+#include "tessera/problem/problem.hpp"
 
 namespace tessera {
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "tessera/core/domain.hpp"
-#include "tessera/core/material.hpp"
 #include "tessera/core/particles.hpp"
-#include "tessera/io/output_control.hpp"
+#include "tessera/material/material.hpp"
+#include "tessera/problem/output_control.hpp"
 #include "tessera/solver/run_control.hpp"
 
 namespace tessera {

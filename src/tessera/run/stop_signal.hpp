@@ -1,6 +1,6 @@
 #pragma once
-// SIGINT and SIGTERM ask a run to stop cleanly: the handler only records the signal; the run
-// driver finishes the current step, writes a checkpoint and a snapshot, and returns.
+// SIGINT and SIGTERM ask a run to stop cleanly: the handler only records the signal;
+// run_problem finishes the current step, writes a checkpoint and a snapshot, and returns.
 namespace tessera {
 
 // Installs the handlers for the lifetime of the object and restores the previous ones after.
