@@ -61,10 +61,13 @@ install(DIRECTORY examples DESTINATION ${CMAKE_INSTALL_DOCDIR})
 enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# Two test programs, one per CTest label: `unit` (tests/unit: one piece each, under a minute
-# each) and `verification` (tests/verification: whole problems with known answers).
-# ctest runs tests in parallel, so each test runs on one thread (OpenMP threads spinning on
-# shared cores would slow every test down); ThreadCount tests set their own thread counts.
+# Two test programs, one per CTest label: `unit` (tests/unit: one piece each, each under a
+# minute, which its timeout holds it to) and `verification` (tests/verification: whole problems
+# with known answers). ctest runs tests in parallel, so each test runs on one thread (OpenMP
+# threads spinning on shared cores would slow every test down); ThreadCount tests set their own
+# thread counts.
+set(timeout_unit 60)
+set(timeout_verification 600)
 foreach(label unit verification)
   file(GLOB sources CONFIGURE_DEPENDS tests/${label}/*.cpp)
   add_executable(tessera_${label}_tests ${sources})
@@ -73,7 +76,8 @@ foreach(label unit verification)
     TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TESSERA_BINARY="$<TARGET_FILE:tessera>")
   add_dependencies(tessera_${label}_tests tessera)
   gtest_discover_tests(tessera_${label}_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
+                       PROPERTIES LABELS ${label} TIMEOUT ${timeout_${label}}
+                                  ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()
 
 # Includes only point down the layers of docs/architecture.md, and the check does catch one

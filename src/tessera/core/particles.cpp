@@ -3,18 +3,11 @@
 namespace tessera {
 
 void Particles::resize(std::size_t n) {
-  for (const ParticleArray& field : kParticleArrays) (this->*field.member).resize(n, 0.0);
-  material.resize(n, 0);
-  is_void.resize(n, 0);
+  for_each_particle_array(*this, [n](const char*, auto& values) { values.resize(n, 0); });
 }
 
 void Particles::move_particle(std::size_t from, std::size_t to) {
-  for (const ParticleArray& field : kParticleArrays) {
-    std::vector<double>& values = this->*field.member;
-    values[to] = values[from];
-  }
-  material[to] = material[from];
-  is_void[to] = is_void[from];
+  for_each_particle_array(*this, [=](const char*, auto& values) { values[to] = values[from]; });
 }
 
 void Particles::add(double px, double py, double pu, double pv, double pmass, double pdensity,

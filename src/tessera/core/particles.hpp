@@ -59,4 +59,14 @@ inline constexpr ParticleArray kParticleArrays[] = {
     {"deviatoric_xy", &Particles::deviatoric_xy},
     {"plastic_strain", &Particles::plastic_strain}};
 
+// Calls visit(name, array) for every per-particle array, the doubles of kParticleArrays then
+// material and is_void. Resizing, copying and every file go through it, so a new array is one
+// more entry here. `SomeParticles` is Particles or const Particles.
+template <class SomeParticles, class Visit>
+void for_each_particle_array(SomeParticles& particles, Visit visit) {
+  for (const ParticleArray& array : kParticleArrays) visit(array.name, particles.*array.member);
+  visit("material", particles.material);
+  visit("is_void", particles.is_void);
+}
+
 }  // namespace tessera

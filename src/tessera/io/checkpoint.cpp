@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -78,10 +79,9 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_attribute(file, "void_added", s.void_added);
 
   create_group(file, "/particles");
-  for (const auto& [name, member] : kParticleArrays)
-    write_vector(file, fmt::format("/particles/{}", name), s.particles.*member);
-  write_vector(file, "/particles/material", s.particles.material);
-  write_vector(file, "/particles/is_void", s.particles.is_void);
+  for_each_particle_array(s.particles, [&](const char* name, const auto& values) {
+    write_vector(file, fmt::format("/particles/{}", name), values);
+  });
 
   create_group(file, "/mesh");
   Handle mesh = open_group(file, "/mesh");
@@ -136,10 +136,10 @@ Checkpoint read_file(hid_t file) {
   s.void_added = read_attribute<long>(file, "void_added");
 
   const std::size_t n = read_vector<double>(file, "/particles/x").size();
-  for (const auto& [name, member] : kParticleArrays)
-    s.particles.*member = read_vector<double>(file, fmt::format("/particles/{}", name), n);
-  s.particles.material = read_vector<int>(file, "/particles/material", n);
-  s.particles.is_void = read_vector<std::uint8_t>(file, "/particles/is_void", n);
+  for_each_particle_array(s.particles, [&](const char* name, auto& values) {
+    using Element = typename std::decay_t<decltype(values)>::value_type;
+    values = read_vector<Element>(file, fmt::format("/particles/{}", name), n);
+  });
 
   Handle mesh = open_group(file, "/mesh");
   s.mesh.n_cells = static_cast<std::size_t>(read_attribute<long>(mesh, "n_cells"));

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <iterator>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -73,7 +74,8 @@ void write_snapshot_file(const fs::path& path, const Particles& p, const Mesh& m
   write_attribute(file, "step", step);
 
   create_group(file, "/fields");
-  for (const auto& [name, member] : kParticleArrays) write_field(file, name, p.*member);
+  for_each_particle_array(
+      p, [&](const char* name, const auto& values) { write_field(file, name, values); });
   write_field(file, "volume_error", volume_errors(p, mesh));
   // Derived for viewing: total stress sigma = -p I + s (eq. 3) and the von Mises stress.
   std::vector<double> stress_xx(p.size()), stress_yy(p.size()), von_mises(p.size());
@@ -85,8 +87,6 @@ void write_snapshot_file(const fs::path& path, const Particles& p, const Mesh& m
   write_field(file, "stress_xx", stress_xx);
   write_field(file, "stress_yy", stress_yy);
   write_field(file, "von_mises", von_mises);
-  write_field(file, "material", p.material);
-  write_field(file, "is_void", p.is_void);
   write_array(file, "/fields/velocity", interleave(p.u, p.v, 3), {p.size(), 3});
 
   create_group(file, "/mesh");
@@ -113,9 +113,10 @@ SnapshotData read_snapshot_file(hid_t file) {
   const std::size_t n = read_vector<double>(file, "/fields/x").size();
 
   Particles& p = data.particles;
-  for (const auto& [name, member] : kParticleArrays) p.*member = read_field<double>(file, name, n);
-  p.material = read_field<int>(file, "material", n);
-  p.is_void = read_field<std::uint8_t>(file, "is_void", n);
+  for_each_particle_array(p, [&](const char* name, auto& values) {
+    using Element = typename std::decay_t<decltype(values)>::value_type;
+    values = read_field<Element>(file, name, n);
+  });
   data.volume_error = read_field<double>(file, "volume_error", n);
   data.material_names = read_strings(file, "/materials/names");
   data.cells = cell_polygons_from_mixed_topology(read_flattened<double>(file, "/mesh/vertices"),
