@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 #include <limits>
 
 #include "tessera/diagnostics/totals.hpp"
@@ -18,7 +20,7 @@
 namespace tessera {
 namespace {
 
-constexpr double kInner = 0.080, kOuter = 0.100, kBox = 0.110;
+constexpr double kInner = 0.080, kOuter = 0.100, kBox = 0.110;  // the box's side [m]
 constexpr int kRings = 10, kPerRing = 128;  // around the full circle
 constexpr double kU0 = 417.1, kStopInner = 0.050, kStopOuter = 0.0781;
 
@@ -43,7 +45,7 @@ MaterialTable beryllium_and_void() {
 // radial steps, so the Voronoi faces with the void rings either side lie at R0 and R1; void
 // rings continue inwards at the same step and outwards to the box corner, with as many
 // particles per ring as keep the spacing near the radial step.
-Particles shell_and_void() {
+Particles shell_and_void(double box) {
   Particles p;
   const double dr = (kOuter - kInner) / kRings;
   const double quarter = 0.5 * M_PI;
@@ -51,7 +53,7 @@ Particles shell_and_void() {
     for (int j = 0; j < n; ++j) {
       const double theta = (j + 0.5) * quarter / n;
       const double x = r * std::cos(theta), y = r * std::sin(theta);
-      if (x >= kBox || y >= kBox) continue;
+      if (x >= box || y >= box) continue;
       const double u = shell ? -kU0 * kInner / r : 0.0;  // eq. (55), inwards
       p.add(x, y, u * std::cos(theta), u * std::sin(theta), 0.0, shell ? 1845.0 : 2785.0, 0.0,
             shell ? 0 : 1, !shell);
@@ -60,7 +62,7 @@ Particles shell_and_void() {
   auto around = [&](double r) { return std::max(1, static_cast<int>(std::lround(quarter * r / dr))); };
   for (double r = kInner - 0.5 * dr; r > 0.0; r -= dr) ring(r, r > kInner - 3 * dr ? kPerRing / 4 : around(r), false);
   for (int i = 0; i < kRings; ++i) ring(kInner + (i + 0.5) * dr, kPerRing / 4, true);
-  for (double r = kOuter + 0.5 * dr; r < std::sqrt(2.0) * kBox + dr; r += dr)
+  for (double r = kOuter + 0.5 * dr; r < std::sqrt(2.0) * box + dr; r += dr)
     ring(r, r < kOuter + 3 * dr ? kPerRing / 4 : around(r), false);
   return p;
 }
@@ -86,45 +88,103 @@ double surface_radius(const Simulation& sim, bool inner) {
   return sum / n;
 }
 
-TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
+// Eq. (57): the RMS over the shell's particles of the deviation of each particle's radius from
+// the mean radius of its ring, %. The shell's particles keep their order (void particles come
+// and go), so ring[k] is the ring of the k-th shell particle.
+double symmetry_sigma(const Particles& p, const std::vector<int>& ring) {
+  std::vector<double> radius;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.is_void[i]) radius.push_back(std::hypot(p.x[i], p.y[i]));
+  std::vector<double> sum(kRings, 0.0);
+  std::vector<int> count(kRings, 0);
+  for (std::size_t k = 0; k < radius.size(); ++k) {
+    sum[ring[k]] += radius[k];
+    ++count[ring[k]];
+  }
+  double squares = 0.0;
+  for (std::size_t k = 0; k < radius.size(); ++k) {
+    const double deviation = 100.0 * (radius[k] / (sum[ring[k]] / count[ring[k]]) - 1.0);
+    squares += deviation * deviation;
+  }
+  return std::sqrt(squares / static_cast<double>(radius.size()));
+}
+
+struct ShellAtStop {
+  double stop_time = 0.0, inner = 0.0, outer = 0.0, sigma = 0.0;
+  double surface_volume_error = 0.0;  // the largest over the run (the paper: < 1 % throughout)
+  double initial_energy = 0.0, energy_change = 0.0;
+  bool radii_start_on_the_rings = false;
+};
+
+// The reduced shell in a box of side `box`, run until 99.9 % of its kinetic energy is
+// dissipated (the paper's stopping time).
+ShellAtStop collapse_shell(double box) {
   RunControl run;
   run.end_time = 1.0;
   run.cfl = 0.4;                // section 4.2.1
   run.mesh_rebuild_every = 10;  // section 4.2.1
-  run.void_control.gain = 20.0;
-  run.void_control.flow_time = 128e-6;  // eq. (49): the stopping time
-  Simulation sim(Domain{0.0, kBox, 0.0, kBox}, beryllium_and_void(), shell_and_void(), run);
+  const Particles initial = shell_and_void(box);
+  std::vector<int> ring;
+  const double dr = (kOuter - kInner) / kRings;
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    if (!initial.is_void[i])
+      ring.push_back(static_cast<int>((std::hypot(initial.x[i], initial.y[i]) - kInner) / dr));
+  Simulation sim(Domain{0.0, box, 0.0, box}, beryllium_and_void(), initial, run);
+  ShellAtStop out;
   // The rings give the shell's radii: the surface polygons' vertices lie on R / cos(dtheta/2).
   const double polygon = 1.0 / std::cos(0.5 * 2.0 * M_PI / kPerRing);
-  EXPECT_NEAR(surface_radius(sim, true), kInner * polygon, 1e-4 * kInner);
-  EXPECT_NEAR(surface_radius(sim, false), kOuter * polygon, 1e-4 * kOuter);
+  out.radii_start_on_the_rings =
+      std::abs(surface_radius(sim, true) - kInner * polygon) < 1e-4 * kInner &&
+      std::abs(surface_radius(sim, false) - kOuter * polygon) < 1e-4 * kOuter;
   const Totals start = compute_totals(sim.particles());
-  // Run until 99.9 % of the kinetic energy is dissipated (the paper's stopping time).
-  double stop_time = 0.0;
-  double surface_volume_error = 0.0;  // the largest over the run (the paper: < 1 % throughout)
   while (sim.time() < 200e-6) {
     sim.step(1e30);
-    surface_volume_error = std::max(surface_volume_error,
-                                    largest_surface_volume_error(sim.mesh(), sim.particles()));
+    out.surface_volume_error = std::max(out.surface_volume_error,
+                                        largest_surface_volume_error(sim.mesh(), sim.particles()));
     if (compute_totals(sim.particles()).kinetic_energy < 1e-3 * start.kinetic_energy) {
-      stop_time = sim.time();
+      out.stop_time = sim.time();
       break;
     }
   }
-  const double inner = surface_radius(sim, true), outer = surface_radius(sim, false);
-  const Totals end = compute_totals(sim.particles());
-  RecordProperty("initial_kinetic_energy_J_per_m", std::to_string(start.kinetic_energy));
-  RecordProperty("stop_time_us", std::to_string(stop_time * 1e6));
-  RecordProperty("inner_stop_radius_mm", std::to_string(inner * 1e3));
-  RecordProperty("outer_stop_radius_mm", std::to_string(outer * 1e3));
-  RecordProperty("energy_change_relative",
-                 std::to_string((end.total_energy - start.total_energy) / start.total_energy));
-  RecordProperty("largest_surface_volume_error", std::to_string(surface_volume_error));
-  ASSERT_GT(stop_time, 0.0) << "the shell did not stop by 200 us";
-  EXPECT_LT(surface_volume_error, 0.01);
-  EXPECT_NEAR(inner, kStopInner, 0.02 * kStopInner);
-  EXPECT_NEAR(outer, kStopOuter, 0.02 * kStopOuter);
-  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-10 * start.total_energy);
+  out.inner = surface_radius(sim, true);
+  out.outer = surface_radius(sim, false);
+  out.sigma = symmetry_sigma(sim.particles(), ring);
+  out.initial_energy = start.total_energy;
+  out.energy_change = compute_totals(sim.particles()).total_energy - start.total_energy;
+  return out;
+}
+
+TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
+  const ShellAtStop shell = collapse_shell(kBox);
+  RecordProperty("stop_time_us", std::to_string(shell.stop_time * 1e6));
+  RecordProperty("inner_stop_radius_mm", std::to_string(shell.inner * 1e3));
+  RecordProperty("outer_stop_radius_mm", std::to_string(shell.outer * 1e3));
+  RecordProperty("sigma_percent", std::to_string(shell.sigma));
+  RecordProperty("energy_change_relative", std::to_string(shell.energy_change / shell.initial_energy));
+  RecordProperty("largest_surface_volume_error", std::to_string(shell.surface_volume_error));
+  EXPECT_TRUE(shell.radii_start_on_the_rings);
+  ASSERT_GT(shell.stop_time, 0.0) << "the shell did not stop by 200 us";
+  EXPECT_LT(shell.surface_volume_error, 0.01);
+  EXPECT_NEAR(shell.inner, kStopInner, 0.02 * kStopInner);
+  EXPECT_NEAR(shell.outer, kStopOuter, 0.02 * kStopOuter);
+  EXPECT_NEAR(shell.energy_change, 0.0, 1e-10 * shell.initial_energy);
+}
+
+// Issue: the answers must not depend on the box. The void beyond the shell carries nothing to
+// it (kinematic void: no pressure, no flux), so doubling the box may move sigma and the radii
+// only by the void's own rearrangement near the outer surface: less than 0.01 % (of the radii,
+// and in sigma's own units, % points).
+TEST(ShellCollapse, DoublingTheBoxMovesNeitherTheRadiiNorTheSymmetry) {
+  const ShellAtStop small = collapse_shell(kBox), large = collapse_shell(2.0 * kBox);
+  std::printf("box %.3f m: stop %.3f us, inner %.5f mm, outer %.5f mm, sigma %.5f %%\n", kBox,
+              small.stop_time * 1e6, small.inner * 1e3, small.outer * 1e3, small.sigma);
+  std::printf("box %.3f m: stop %.3f us, inner %.5f mm, outer %.5f mm, sigma %.5f %%\n",
+              2.0 * kBox, large.stop_time * 1e6, large.inner * 1e3, large.outer * 1e3, large.sigma);
+  ASSERT_GT(small.stop_time, 0.0);
+  ASSERT_GT(large.stop_time, 0.0);
+  EXPECT_NEAR(large.inner, small.inner, 1e-4 * small.inner);
+  EXPECT_NEAR(large.outer, small.outer, 1e-4 * small.outer);
+  EXPECT_NEAR(large.sigma, small.sigma, 0.01);
 }
 
 }  // namespace
