@@ -43,7 +43,7 @@ TEST(LeastSquaresGradient, ExactForLinearFieldsOnARandomMesh) {
   LeastSquaresGradient gradient;
   gradient.prepare(r.mesh, r.points, r.all_coupled);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, r.points, r.all_coupled, r.sample(linear), gx, gy);
+  gradient.gradient(r.mesh, r.sample(linear), gx, gy);
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
     EXPECT_NEAR(gx[c], -2.0, 1e-11);
     EXPECT_NEAR(gy[c], 0.5, 1e-11);
@@ -64,7 +64,7 @@ TEST(LeastSquaresGradient, UncoupledNeighboursAreIgnored) {
   LeastSquaresGradient gradient;
   gradient.prepare(r.mesh, r.points, coupled);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, r.points, coupled, field, gx, gy);
+  gradient.gradient(r.mesh, field, gx, gy);
   int checked = 0;
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
     if (gx[c] == 0.0 && gy[c] == 0.0) continue;  // a cell left with collinear neighbours
@@ -81,7 +81,7 @@ TEST(BarthJespersen, LeavesLinearFieldsAloneInTheInterior) {
   gradient.prepare(r.mesh, r.points, r.all_coupled);
   const auto field = r.sample(linear);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, r.points, r.all_coupled, field, gx, gy);
+  gradient.gradient(r.mesh, field, gx, gy);
   // A linear field has no extremum inside the domain: the reconstruction at each face
   // midpoint lies within the neighbours' range unless the face midpoint falls outside the
   // convex hull of the neighbours (possible, but rare, on a random mesh).
@@ -102,7 +102,7 @@ TEST(BarthJespersen, LimitedFaceValuesStayWithinNeighbourBounds) {
   LeastSquaresGradient gradient;
   gradient.prepare(r.mesh, r.points, r.all_coupled);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, r.points, r.all_coupled, field, gx, gy);
+  gradient.gradient(r.mesh, field, gx, gy);
   int limited = 0;
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
     const int ci = static_cast<int>(c);

@@ -10,13 +10,15 @@ constexpr double kSingularFraction = 1e-10;
 void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& points,
                                    const std::vector<std::uint8_t>& face_coupled) {
   const auto n = static_cast<long>(mesh.n_cells);
-  inverse_xx_.resize(n);
-  inverse_xy_.resize(n);
-  inverse_yy_.resize(n);
+  const std::size_t entries = mesh.cell_faces.size();
+  neighbour_.resize(entries);
+  weight_x_.resize(entries);
+  weight_y_.resize(entries);
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
+    const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
     double mxx = 0.0, mxy = 0.0, myy = 0.0;
-    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+    for (int k = begin; k < end; ++k) {
       const int f = mesh.cell_faces[k];
       if (!face_coupled[f]) continue;
       const int nb = mesh.neighbour(f, static_cast<int>(c));
@@ -28,36 +30,46 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
     }
     const double det = mxx * myy - mxy * mxy;
     const double trace = mxx + myy;
-    if (det <= kSingularFraction * trace * trace) {
-      inverse_xx_[c] = inverse_xy_[c] = inverse_yy_[c] = 0.0;
-    } else {
-      inverse_xx_[c] = myy / det;
-      inverse_xy_[c] = -mxy / det;
-      inverse_yy_[c] = mxx / det;
+    const bool singular = det <= kSingularFraction * trace * trace;
+    const double ixx = singular ? 0.0 : myy / det, ixy = singular ? 0.0 : -mxy / det,
+                 iyy = singular ? 0.0 : mxx / det;
+    for (int k = begin; k < end; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (!face_coupled[f]) {
+        neighbour_[k] = static_cast<int>(c);
+        weight_x_[k] = weight_y_[k] = 0.0;
+        continue;
+      }
+      const int nb = mesh.neighbour(f, static_cast<int>(c));
+      const double dx = points.x[nb] - points.x[c], dy = points.y[nb] - points.y[c];
+      const double w = mesh.face_length[f];
+      neighbour_[k] = nb;
+      weight_x_[k] = w * (ixx * dx + ixy * dy);
+      weight_y_[k] = w * (ixy * dx + iyy * dy);
     }
   }
 }
 
-void LeastSquaresGradient::gradient(const Mesh& mesh, const PointPositions& points,
-                                    const std::vector<std::uint8_t>& face_coupled,
-                                    const std::vector<double>& field, std::vector<double>& grad_x,
+void LeastSquaresGradient::gradient(const Mesh& mesh, const std::vector<double>& field,
+                                    std::vector<double>& grad_x,
                                     std::vector<double>& grad_y) const {
   const auto n = static_cast<long>(mesh.n_cells);
   grad_x.resize(n);
   grad_y.resize(n);
+  const int* neighbour = neighbour_.data();
+  const double* wx = weight_x_.data();
+  const double* wy = weight_y_.data();
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
-    double bx = 0.0, by = 0.0;
+    const double own = field[c];
+    double gx = 0.0, gy = 0.0;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
-      const int f = mesh.cell_faces[k];
-      if (!face_coupled[f]) continue;
-      const int nb = mesh.neighbour(f, static_cast<int>(c));
-      const double w = mesh.face_length[f] * (field[nb] - field[c]);
-      bx += w * (points.x[nb] - points.x[c]);
-      by += w * (points.y[nb] - points.y[c]);
+      const double change = field[neighbour[k]] - own;
+      gx += wx[k] * change;
+      gy += wy[k] * change;
     }
-    grad_x[c] = inverse_xx_[c] * bx + inverse_xy_[c] * by;
-    grad_y[c] = inverse_xy_[c] * bx + inverse_yy_[c] * by;
+    grad_x[c] = gx;
+    grad_y[c] = gy;
   }
 }
 

@@ -3,7 +3,9 @@
 // the shared face length S_k (paper eqs 32, 37-38; docs/method.md, "Reconstruction and limiting"):
 //   M = sum_k S_k d_k d_k^T,  b = sum_k S_k (phi_k - phi_c) d_k,  grad phi_c = M^-1 b,
 // with d_k = x_k - x_c. Exact for linear fields. Only faces marked coupled take part, so solid
-// and void cells never see each other (section 3.5, criterion i).
+// and void cells never see each other (section 3.5, criterion i). prepare() stores, for each
+// of a cell's faces, the neighbour and the weight vector S_k M^-1 d_k, so that each field's
+// gradient is one pass over contiguous arrays: grad phi_c = sum_k (S_k M^-1 d_k)(phi_k - phi_c).
 #include <cstdint>
 #include <vector>
 
@@ -14,19 +16,22 @@ namespace tessera {
 
 class LeastSquaresGradient {
  public:
-  // Factorises M for every cell; call once per step after the geometry changes.
+  // Factorises M for every cell and stores the weights; call once per step after the
+  // geometry changes.
   // face_coupled[f] != 0 when the two sides of face f see each other.
   void prepare(const Mesh& mesh, const PointPositions& points,
                const std::vector<std::uint8_t>& face_coupled);
 
   // Gradient of a field given at all points (cells then ghosts). A cell whose coupled
   // neighbours all lie on one line gets a zero gradient.
-  void gradient(const Mesh& mesh, const PointPositions& points,
-                const std::vector<std::uint8_t>& face_coupled, const std::vector<double>& field,
-                std::vector<double>& grad_x, std::vector<double>& grad_y) const;
+  void gradient(const Mesh& mesh, const std::vector<double>& field, std::vector<double>& grad_x,
+                std::vector<double>& grad_y) const;
 
  private:
-  std::vector<double> inverse_xx_, inverse_xy_, inverse_yy_;  // M^-1 per cell
+  // Per entry of mesh.cell_faces: the neighbour across the face (the cell itself when the
+  // face is not coupled) and S_k M^-1 d_k (zero when not coupled or M is singular).
+  std::vector<int> neighbour_;
+  std::vector<double> weight_x_, weight_y_;
 };
 
 }  // namespace tessera

@@ -29,9 +29,9 @@ struct CellCoupling {
   void prepare(const Mesh& mesh, const PointPositions& points, const Particles& particles,
                bool frictionless_interfaces);
   // Gradient of a field given at all points (cells then ghosts).
-  void gradient_of(const Mesh& mesh, const PointPositions& points, const std::vector<double>& field,
-                   std::vector<double>& grad_x, std::vector<double>& grad_y) const {
-    gradient.gradient(mesh, points, face_coupled, field, grad_x, grad_y);
+  void gradient_of(const Mesh& mesh, const std::vector<double>& field, std::vector<double>& grad_x,
+                   std::vector<double>& grad_y) const {
+    gradient.gradient(mesh, field, grad_x, grad_y);
   }
 };
 

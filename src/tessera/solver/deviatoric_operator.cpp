@@ -34,22 +34,21 @@ void DeviatoricOperator::apply(double dt, const Mesh& mesh, const PointPositions
                                const CellCoupling& coupling, const MaterialTable& materials,
                                const std::vector<double>& face_velocity,
                                const std::vector<std::uint8_t>& face_parted, Particles& particles) {
-  velocity_gradient(mesh, points, coupling, particles, hydro_gradient_);  // of u~
+  velocity_gradient(mesh, coupling, particles, hydro_gradient_);  // of u~
   predict_stress(dt, materials, particles);                               // stage 1
   strength_flux(dt, mesh, points, coupling, face_velocity, face_parted, particles);  // stage 2
-  velocity_gradient(mesh, points, coupling, particles, final_gradient_);  // of u^{n+1}
+  velocity_gradient(mesh, coupling, particles, final_gradient_);  // of u^{n+1}
   final_stress(dt, materials, particles);                                 // stage 3
 }
 
 // Least-squares velocity gradients over coupled neighbours (eq. 32's "plane fitted to the
 // neighbours' velocities, weighted by S_k").
-void DeviatoricOperator::velocity_gradient(const Mesh& mesh, const PointPositions& points,
-                                           const CellCoupling& coupling,
+void DeviatoricOperator::velocity_gradient(const Mesh& mesh, const CellCoupling& coupling,
                                            const Particles& particles, VelocityGradient& out) {
   extend_to_ghosts(mesh, particles.u, MirrorParity::odd_in_x, velocity_x_);
   extend_to_ghosts(mesh, particles.v, MirrorParity::odd_in_y, velocity_y_);
-  coupling.gradient_of(mesh, points, velocity_x_, out.u_x, out.u_y);
-  coupling.gradient_of(mesh, points, velocity_y_, out.v_x, out.v_y);
+  coupling.gradient_of(mesh, velocity_x_, out.u_x, out.u_y);
+  coupling.gradient_of(mesh, velocity_y_, out.v_x, out.v_y);
 }
 
 // Stage 1, eq. (31): s_bar = s^n + 2 mu (eps_dot - eps_dot_vol / 3) dt + delta.
@@ -99,7 +98,7 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
   std::vector<double>* gy[3] = {&predicted_xx_gy_, &predicted_yy_gy_, &predicted_xy_gy_};
   for (int k = 0; k < 3; ++k) {
     extend_to_ghosts_in_place(mesh, parity[k], *components[k]);
-    coupling.gradient_of(mesh, points, *components[k], *gx[k], *gy[k]);
+    coupling.gradient_of(mesh, *components[k], *gx[k], *gy[k]);
   }
 
   const auto n_faces = static_cast<long>(mesh.n_faces());

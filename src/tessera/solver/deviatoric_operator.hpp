@@ -41,9 +41,8 @@ class DeviatoricOperator {
   struct VelocityGradient {
     std::vector<double> u_x, u_y, v_x, v_y;
   };
-  void velocity_gradient(const Mesh& mesh, const PointPositions& points,
-                         const CellCoupling& coupling, const Particles& particles,
-                         VelocityGradient& out);
+  void velocity_gradient(const Mesh& mesh, const CellCoupling& coupling,
+                         const Particles& particles, VelocityGradient& out);
   void predict_stress(double dt, const MaterialTable& materials, const Particles& particles);
   void strength_flux(double dt, const Mesh& mesh, const PointPositions& points,
                      const CellCoupling& coupling, const std::vector<double>& face_velocity,

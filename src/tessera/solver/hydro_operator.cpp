@@ -46,10 +46,10 @@ void HydroOperator::reconstruct(const Mesh& mesh, const PointPositions& points,
       g->assign(n, 0.0);
     return;
   }
-  coupling.gradient_of(mesh, points, density_, density_gx_, density_gy_);
-  coupling.gradient_of(mesh, points, pressure_, pressure_gx_, pressure_gy_);
-  coupling.gradient_of(mesh, points, velocity_x_, velocity_x_gx_, velocity_x_gy_);
-  coupling.gradient_of(mesh, points, velocity_y_, velocity_y_gx_, velocity_y_gy_);
+  coupling.gradient_of(mesh, density_, density_gx_, density_gy_);
+  coupling.gradient_of(mesh, pressure_, pressure_gx_, pressure_gy_);
+  coupling.gradient_of(mesh, velocity_x_, velocity_x_gx_, velocity_x_gy_);
+  coupling.gradient_of(mesh, velocity_y_, velocity_y_gx_, velocity_y_gy_);
   const std::vector<std::uint8_t>& coupled = coupling.face_coupled;
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
