@@ -41,9 +41,11 @@ double smooth_bump(double x, double y) { return std::exp(-4.0 * ((x - 1) * (x - 
 TEST(LeastSquaresGradient, ExactForLinearFieldsOnARandomMesh) {
   RandomMesh r(17);
   LeastSquaresGradient gradient;
-  gradient.prepare(r.mesh, r.points, r.all_coupled);
+  CellStencil stencil;
+  stencil.build(r.mesh, r.points, r.all_coupled);
+  gradient.prepare(r.mesh, r.points, stencil);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, r.sample(linear), gx, gy);
+  gradient.gradient(r.mesh, stencil, r.sample(linear), gx, gy);
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
     EXPECT_NEAR(gx[c], -2.0, 1e-11);
     EXPECT_NEAR(gy[c], 0.5, 1e-11);
@@ -62,9 +64,11 @@ TEST(LeastSquaresGradient, UncoupledNeighboursAreIgnored) {
   for (std::size_t f = 0; f < r.mesh.n_faces(); ++f)
     coupled[f] = side(r.mesh.face_left[f]) == side(r.mesh.face_right[f]);
   LeastSquaresGradient gradient;
-  gradient.prepare(r.mesh, r.points, coupled);
+  CellStencil stencil;
+  stencil.build(r.mesh, r.points, coupled);
+  gradient.prepare(r.mesh, r.points, stencil);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, field, gx, gy);
+  gradient.gradient(r.mesh, stencil, field, gx, gy);
   int checked = 0;
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
     if (gx[c] == 0.0 && gy[c] == 0.0) continue;  // a cell left with collinear neighbours
@@ -78,16 +82,18 @@ TEST(LeastSquaresGradient, UncoupledNeighboursAreIgnored) {
 TEST(BarthJespersen, LeavesLinearFieldsAloneInTheInterior) {
   RandomMesh r(3);
   LeastSquaresGradient gradient;
-  gradient.prepare(r.mesh, r.points, r.all_coupled);
+  CellStencil stencil;
+  stencil.build(r.mesh, r.points, r.all_coupled);
+  gradient.prepare(r.mesh, r.points, stencil);
   const auto field = r.sample(linear);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, field, gx, gy);
+  gradient.gradient(r.mesh, stencil, field, gx, gy);
   // A linear field has no extremum inside the domain: the reconstruction at each face
   // midpoint lies within the neighbours' range unless the face midpoint falls outside the
   // convex hull of the neighbours (possible, but rare, on a random mesh).
   int unlimited = 0;
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c)
-    if (barth_jespersen_factor(r.mesh, r.points, r.all_coupled, field, gx[c], gy[c],
+    if (barth_jespersen_factor(r.mesh, stencil, field, gx[c], gy[c],
                                static_cast<int>(c), 0.0) == 1.0)
       ++unlimited;
   EXPECT_GT(unlimited, 0.9 * r.mesh.n_cells);
@@ -100,13 +106,15 @@ TEST(BarthJespersen, LimitedFaceValuesStayWithinNeighbourBounds) {
   for (std::size_t i = 0; i < field.size(); ++i)
     if (r.points.y[i] > 0.2) field[i] += 1.0;
   LeastSquaresGradient gradient;
-  gradient.prepare(r.mesh, r.points, r.all_coupled);
+  CellStencil stencil;
+  stencil.build(r.mesh, r.points, r.all_coupled);
+  gradient.prepare(r.mesh, r.points, stencil);
   std::vector<double> gx, gy;
-  gradient.gradient(r.mesh, field, gx, gy);
+  gradient.gradient(r.mesh, stencil, field, gx, gy);
   int limited = 0;
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
     const int ci = static_cast<int>(c);
-    const double psi = barth_jespersen_factor(r.mesh, r.points, r.all_coupled, field, gx[c], gy[c], ci, 0.0);
+    const double psi = barth_jespersen_factor(r.mesh, stencil, field, gx[c], gy[c], ci, 0.0);
     ASSERT_GE(psi, 0.0);
     ASSERT_LE(psi, 1.0);
     if (psi < 1.0) ++limited;

@@ -3,11 +3,11 @@
 // limiting": our choice of the MUSCL limiter the paper leaves to Ball [2]): the factor psi in
 // [0, 1] such that the reconstruction phi_c + psi grad phi . (x_mid - x_c) at every face
 // midpoint stays within the range of phi over the cell and its coupled neighbours.
-#include <cstdint>
 #include <vector>
 
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
+#include "tessera/numerics/cell_stencil.hpp"
 
 namespace tessera {
 
@@ -15,8 +15,8 @@ namespace tessera {
 // not limited: otherwise a field that is zero up to round-off (the transverse velocity of a
 // planar flow) gets a random factor, which the shared velocity factor would pass on to the
 // other component.
-double barth_jespersen_factor(const Mesh& mesh, const PointPositions& points,
-                              const std::vector<std::uint8_t>& face_coupled,
+// The range is over the cell and its coupled neighbours (stencil); every face counts.
+double barth_jespersen_factor(const Mesh& mesh, const CellStencil& stencil,
                               const std::vector<double>& field, double grad_x, double grad_y,
                               int c, double insignificant);
 

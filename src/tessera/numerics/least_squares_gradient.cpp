@@ -8,10 +8,9 @@ constexpr double kSingularFraction = 1e-10;
 }
 
 void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& points,
-                                   const std::vector<std::uint8_t>& face_coupled) {
+                                   const CellStencil& stencil) {
   const auto n = static_cast<long>(mesh.n_cells);
   const std::size_t entries = mesh.cell_faces.size();
-  neighbour_.resize(entries);
   weight_x_.resize(entries);
   weight_y_.resize(entries);
 #pragma omp parallel for schedule(static)
@@ -19,11 +18,10 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
     const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
     double mxx = 0.0, mxy = 0.0, myy = 0.0;
     for (int k = begin; k < end; ++k) {
-      const int f = mesh.cell_faces[k];
-      if (!face_coupled[f]) continue;
-      const int nb = mesh.neighbour(f, static_cast<int>(c));
+      const int nb = stencil.neighbour[k];
+      if (nb == c) continue;  // not coupled
       const double dx = points.x[nb] - points.x[c], dy = points.y[nb] - points.y[c];
-      const double w = mesh.face_length[f];
+      const double w = mesh.face_length[mesh.cell_faces[k]];
       mxx += w * dx * dx;
       mxy += w * dx * dy;
       myy += w * dy * dy;
@@ -34,29 +32,26 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
     const double ixx = singular ? 0.0 : myy / det, ixy = singular ? 0.0 : -mxy / det,
                  iyy = singular ? 0.0 : mxx / det;
     for (int k = begin; k < end; ++k) {
-      const int f = mesh.cell_faces[k];
-      if (!face_coupled[f]) {
-        neighbour_[k] = static_cast<int>(c);
+      const int nb = stencil.neighbour[k];
+      if (nb == c) {
         weight_x_[k] = weight_y_[k] = 0.0;
         continue;
       }
-      const int nb = mesh.neighbour(f, static_cast<int>(c));
       const double dx = points.x[nb] - points.x[c], dy = points.y[nb] - points.y[c];
-      const double w = mesh.face_length[f];
-      neighbour_[k] = nb;
+      const double w = mesh.face_length[mesh.cell_faces[k]];
       weight_x_[k] = w * (ixx * dx + ixy * dy);
       weight_y_[k] = w * (ixy * dx + iyy * dy);
     }
   }
 }
 
-void LeastSquaresGradient::gradient(const Mesh& mesh, const std::vector<double>& field,
-                                    std::vector<double>& grad_x,
+void LeastSquaresGradient::gradient(const Mesh& mesh, const CellStencil& stencil,
+                                    const std::vector<double>& field, std::vector<double>& grad_x,
                                     std::vector<double>& grad_y) const {
   const auto n = static_cast<long>(mesh.n_cells);
   grad_x.resize(n);
   grad_y.resize(n);
-  const int* neighbour = neighbour_.data();
+  const int* neighbour = stencil.neighbour.data();
   const double* wx = weight_x_.data();
   const double* wy = weight_y_.data();
 #pragma omp parallel for schedule(static)

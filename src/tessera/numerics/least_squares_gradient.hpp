@@ -4,13 +4,14 @@
 //   M = sum_k S_k d_k d_k^T,  b = sum_k S_k (phi_k - phi_c) d_k,  grad phi_c = M^-1 b,
 // with d_k = x_k - x_c. Exact for linear fields. Only faces marked coupled take part, so solid
 // and void cells never see each other (section 3.5, criterion i). prepare() stores, for each
-// of a cell's faces, the neighbour and the weight vector S_k M^-1 d_k, so that each field's
-// gradient is one pass over contiguous arrays: grad phi_c = sum_k (S_k M^-1 d_k)(phi_k - phi_c).
+// of a cell's faces, the weight vector S_k M^-1 d_k, so that each field's gradient is one pass
+// over contiguous arrays: grad phi_c = sum_k (S_k M^-1 d_k)(phi_k - phi_c).
 #include <cstdint>
 #include <vector>
 
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
+#include "tessera/numerics/cell_stencil.hpp"
 
 namespace tessera {
 
@@ -18,19 +19,16 @@ class LeastSquaresGradient {
  public:
   // Factorises M for every cell and stores the weights; call once per step after the
   // geometry changes.
-  // face_coupled[f] != 0 when the two sides of face f see each other.
-  void prepare(const Mesh& mesh, const PointPositions& points,
-               const std::vector<std::uint8_t>& face_coupled);
+  // The stencil gives the coupled neighbours (CellStencil::build).
+  void prepare(const Mesh& mesh, const PointPositions& points, const CellStencil& stencil);
 
   // Gradient of a field given at all points (cells then ghosts). A cell whose coupled
   // neighbours all lie on one line gets a zero gradient.
-  void gradient(const Mesh& mesh, const std::vector<double>& field, std::vector<double>& grad_x,
-                std::vector<double>& grad_y) const;
+  void gradient(const Mesh& mesh, const CellStencil& stencil, const std::vector<double>& field,
+                std::vector<double>& grad_x, std::vector<double>& grad_y) const;
 
  private:
-  // Per entry of mesh.cell_faces: the neighbour across the face (the cell itself when the
-  // face is not coupled) and S_k M^-1 d_k (zero when not coupled or M is singular).
-  std::vector<int> neighbour_;
+  // Per entry of mesh.cell_faces: S_k M^-1 d_k (zero when not coupled or M is singular).
   std::vector<double> weight_x_, weight_y_;
 };
 

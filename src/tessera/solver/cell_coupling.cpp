@@ -21,7 +21,8 @@ void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
     face_kind[f] = kind;
     face_coupled[f] = kind == FaceKind::interior;
   }
-  gradient.prepare(mesh, points, face_coupled);
+  stencil.build(mesh, points, face_coupled);
+  gradient.prepare(mesh, points, stencil);
 }
 
 }  // namespace tessera

@@ -8,6 +8,7 @@
 #include "tessera/core/particles.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
+#include "tessera/numerics/cell_stencil.hpp"
 #include "tessera/numerics/least_squares_gradient.hpp"
 
 namespace tessera {
@@ -22,6 +23,7 @@ enum class FaceKind : std::uint8_t {
 struct CellCoupling {
   std::vector<FaceKind> face_kind;
   std::vector<std::uint8_t> face_coupled;  // per face: 1 when both sides see each other
+  CellStencil stencil;                     // the coupled neighbours, face by face
   LeastSquaresGradient gradient;           // factorised over coupled faces
 
   // frictionless_interfaces: faces between different materials are slip interfaces, across
@@ -31,7 +33,7 @@ struct CellCoupling {
   // Gradient of a field given at all points (cells then ghosts).
   void gradient_of(const Mesh& mesh, const std::vector<double>& field, std::vector<double>& grad_x,
                    std::vector<double>& grad_y) const {
-    gradient.gradient(mesh, field, grad_x, grad_y);
+    gradient.gradient(mesh, stencil, field, grad_x, grad_y);
   }
 };
 

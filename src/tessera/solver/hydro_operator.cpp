@@ -28,13 +28,13 @@ HydroOperator::HydroOperator(std::shared_ptr<const RiemannSolver> riemann,
 void HydroOperator::apply(double dt, const Mesh& mesh, const PointPositions& points,
                           const CellCoupling& coupling, const MaterialTable& materials,
                           Particles& particles) {
-  reconstruct(mesh, points, coupling, particles);
+  reconstruct(mesh, coupling, particles);
   solve_faces(mesh, points, coupling, materials, particles);
   update_cells(dt, mesh, particles);
 }
 
-void HydroOperator::reconstruct(const Mesh& mesh, const PointPositions& points,
-                                const CellCoupling& coupling, const Particles& particles) {
+void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
+                                const Particles& particles) {
   extend_to_ghosts(mesh, particles.density, MirrorParity::even, density_);
   extend_to_ghosts(mesh, particles.pressure, MirrorParity::even, pressure_);
   extend_to_ghosts(mesh, particles.u, MirrorParity::odd_in_x, velocity_x_);
@@ -50,7 +50,6 @@ void HydroOperator::reconstruct(const Mesh& mesh, const PointPositions& points,
   coupling.gradient_of(mesh, pressure_, pressure_gx_, pressure_gy_);
   coupling.gradient_of(mesh, velocity_x_, velocity_x_gx_, velocity_x_gy_);
   coupling.gradient_of(mesh, velocity_y_, velocity_y_gx_, velocity_y_gy_);
-  const std::vector<std::uint8_t>& coupled = coupling.face_coupled;
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
     const int ci = static_cast<int>(c);
@@ -60,9 +59,9 @@ void HydroOperator::reconstruct(const Mesh& mesh, const PointPositions& points,
     const double noise_rho = kRoundOff * rho;
     const double noise_p = kRoundOff * (std::abs(pressure_[c]) + rho * c_sound * c_sound);
     const double noise_u = kRoundOff * (c_sound + std::hypot(velocity_x_[c], velocity_y_[c]));
-    const double psi_rho = barth_jespersen_factor(mesh, points, coupled, density_,
+    const double psi_rho = barth_jespersen_factor(mesh, coupling.stencil, density_,
                                                   density_gx_[c], density_gy_[c], ci, noise_rho);
-    const double psi_p = barth_jespersen_factor(mesh, points, coupled, pressure_,
+    const double psi_p = barth_jespersen_factor(mesh, coupling.stencil, pressure_,
                                                 pressure_gx_[c], pressure_gy_[c], ci, noise_p);
     // One factor per velocity component. A shared factor (the smaller of the two) handed the
     // limiting of the transverse velocity, a perturbation at a planar shock, to the streamwise
@@ -73,9 +72,9 @@ void HydroOperator::reconstruct(const Mesh& mesh, const PointPositions& points,
     // has to hold the free surfaces' cells at their volume, and with the sharper velocity
     // reconstruction a stirred void drifted onto a block at rest until the surface cells'
     // volume error reached 5 % (tests/verification/test_void.cpp holds it below 1 %).
-    double psi_u = barth_jespersen_factor(mesh, points, coupled, velocity_x_, velocity_x_gx_[c],
+    double psi_u = barth_jespersen_factor(mesh, coupling.stencil, velocity_x_, velocity_x_gx_[c],
                                           velocity_x_gy_[c], ci, noise_u);
-    double psi_v = barth_jespersen_factor(mesh, points, coupled, velocity_y_, velocity_y_gx_[c],
+    double psi_v = barth_jespersen_factor(mesh, coupling.stencil, velocity_y_, velocity_y_gx_[c],
                                           velocity_y_gy_[c], ci, noise_u);
     if (particles.is_void[c]) psi_u = psi_v = std::min(psi_u, psi_v);
     density_gx_[c] *= psi_rho;

@@ -48,8 +48,7 @@ class HydroOperator {
   const std::vector<std::uint8_t>& face_parted() const { return face_parted_; }
 
  private:
-  void reconstruct(const Mesh& mesh, const PointPositions& points, const CellCoupling& coupling,
-                   const Particles& particles);
+  void reconstruct(const Mesh& mesh, const CellCoupling& coupling, const Particles& particles);
   void solve_faces(const Mesh& mesh, const PointPositions& points, const CellCoupling& coupling,
                    const MaterialTable& materials, const Particles& particles);
   void update_cells(double dt, const Mesh& mesh, Particles& particles) const;
