@@ -278,6 +278,16 @@ TEST_F(RenderTest, RenderCommandDrawsASnapshotField) {
                     dir_).status,
             0);
   EXPECT_TRUE(Picture(dir_ / "density.png").ok());
+  // The volumetric error of eq. (46) is the snapshot's, not a particle field: the undisturbed
+  // gas at the left end has none, the middle of a -1 to 1 % bar, not its low end.
+  ASSERT_EQ(tessera("render " + snapshot.string() + " --field volume_error --range -1 1 --width 600 -o " +
+                        (dir_ / "volume_error.png").string(),
+                    dir_).status,
+            0);
+  const Picture volume_error(dir_ / "volume_error.png");
+  ASSERT_TRUE(volume_error.ok());
+  EXPECT_FALSE(near(volume_error.at(kLeft + 10, kTop + 10), kViridisLow, 40));
+  EXPECT_FALSE(near(volume_error.at(kLeft + 10, kTop + 10), kViridisHigh, 40));
   // --range: p = 1 on the left is the middle of 0 to 2, not the top of the bar.
   ASSERT_EQ(tessera("render " + snapshot.string() + " --field pressure --range 0 2 --width 600 -o " +
                         png.string(),
