@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 #include <limits>
 
@@ -112,8 +113,8 @@ double symmetry_sigma(const Particles& p, const std::vector<int>& ring) {
 struct ShellAtStop {
   double stop_time = 0.0, inner = 0.0, outer = 0.0, sigma = 0.0;
   double surface_volume_error = 0.0;  // the largest over the run (the paper: < 1 % throughout)
-  double initial_energy = 0.0, energy_change = 0.0;
-  bool radii_start_on_the_rings = false;
+  double initial_inner = 0.0, initial_outer = 0.0;  // the surfaces' radii at the start
+  double initial_kinetic_energy = 0.0, initial_energy = 0.0, energy_change = 0.0;
 };
 
 // The reduced shell in a box of side `box`, run until 99.9 % of its kinetic energy is
@@ -131,11 +132,8 @@ ShellAtStop collapse_shell(double box) {
       ring.push_back(static_cast<int>((std::hypot(initial.x[i], initial.y[i]) - kInner) / dr));
   Simulation sim(Domain{0.0, box, 0.0, box}, beryllium_and_void(), initial, run);
   ShellAtStop out;
-  // The rings give the shell's radii: the surface polygons' vertices lie on R / cos(dtheta/2).
-  const double polygon = 1.0 / std::cos(0.5 * 2.0 * M_PI / kPerRing);
-  out.radii_start_on_the_rings =
-      std::abs(surface_radius(sim, true) - kInner * polygon) < 1e-4 * kInner &&
-      std::abs(surface_radius(sim, false) - kOuter * polygon) < 1e-4 * kOuter;
+  out.initial_inner = surface_radius(sim, true);
+  out.initial_outer = surface_radius(sim, false);
   const Totals start = compute_totals(sim.particles());
   while (sim.time() < 200e-6) {
     sim.step(1e30);
@@ -149,6 +147,7 @@ ShellAtStop collapse_shell(double box) {
   out.inner = surface_radius(sim, true);
   out.outer = surface_radius(sim, false);
   out.sigma = symmetry_sigma(sim.particles(), ring);
+  out.initial_kinetic_energy = start.kinetic_energy;
   out.initial_energy = start.total_energy;
   out.energy_change = compute_totals(sim.particles()).total_energy - start.total_energy;
   return out;
@@ -156,13 +155,17 @@ ShellAtStop collapse_shell(double box) {
 
 TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
   const ShellAtStop shell = collapse_shell(kBox);
+  // The rings give the shell's radii: the surface polygons' vertices lie on R / cos(dtheta/2).
+  const double polygon = 1.0 / std::cos(0.5 * 2.0 * M_PI / kPerRing);
+  EXPECT_NEAR(shell.initial_inner, kInner * polygon, 1e-4 * kInner);
+  EXPECT_NEAR(shell.initial_outer, kOuter * polygon, 1e-4 * kOuter);
+  RecordProperty("initial_kinetic_energy_J_per_m", std::to_string(shell.initial_kinetic_energy));
   RecordProperty("stop_time_us", std::to_string(shell.stop_time * 1e6));
   RecordProperty("inner_stop_radius_mm", std::to_string(shell.inner * 1e3));
   RecordProperty("outer_stop_radius_mm", std::to_string(shell.outer * 1e3));
   RecordProperty("sigma_percent", std::to_string(shell.sigma));
   RecordProperty("energy_change_relative", std::to_string(shell.energy_change / shell.initial_energy));
   RecordProperty("largest_surface_volume_error", std::to_string(shell.surface_volume_error));
-  EXPECT_TRUE(shell.radii_start_on_the_rings);
   ASSERT_GT(shell.stop_time, 0.0) << "the shell did not stop by 200 us";
   EXPECT_LT(shell.surface_volume_error, 0.01);
   EXPECT_NEAR(shell.inner, kStopInner, 0.02 * kStopInner);
@@ -176,10 +179,9 @@ TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
 // and in sigma's own units, % points).
 TEST(ShellCollapse, DoublingTheBoxMovesNeitherTheRadiiNorTheSymmetry) {
   const ShellAtStop small = collapse_shell(kBox), large = collapse_shell(2.0 * kBox);
-  std::printf("box %.3f m: stop %.3f us, inner %.5f mm, outer %.5f mm, sigma %.5f %%\n", kBox,
-              small.stop_time * 1e6, small.inner * 1e3, small.outer * 1e3, small.sigma);
-  std::printf("box %.3f m: stop %.3f us, inner %.5f mm, outer %.5f mm, sigma %.5f %%\n",
-              2.0 * kBox, large.stop_time * 1e6, large.inner * 1e3, large.outer * 1e3, large.sigma);
+  for (const auto& [box, shell] : {std::pair{kBox, small}, std::pair{2.0 * kBox, large}})
+    std::printf("box %.3f m: stop %.3f us, inner %.5f mm, outer %.5f mm, sigma %.5f %%\n", box,
+                shell.stop_time * 1e6, shell.inner * 1e3, shell.outer * 1e3, shell.sigma);
   ASSERT_GT(small.stop_time, 0.0);
   ASSERT_GT(large.stop_time, 0.0);
   EXPECT_NEAR(large.inner, small.inner, 1e-4 * small.inner);
