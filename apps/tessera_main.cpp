@@ -51,7 +51,7 @@ int run_command(const std::string& deck, const std::string& output,
       "done: {} steps, {} mesh rebuilds, t = {:.6g} s, {:.2f} s wall, {:.3g} particle-steps/s\n"
       "      total energy change {:.3e} (relative), mass change {:.3e}, largest surface "
       "volumetric error {:.3e}\n"
-      "{}"
+      "{}{}"
       "      outputs in {}\n",
       s.steps, s.rebuilds, s.time, s.wall_seconds,
       s.wall_seconds > 0 ? static_cast<double>(s.particle_steps) / s.wall_seconds : 0.0,
@@ -60,13 +60,18 @@ int run_command(const std::string& deck, const std::string& output,
           ? fmt::format("      void particles: {} removed, {} added\n", s.void_removed,
                         s.void_added)
           : std::string(),
+      s.outflow_removed > 0
+          ? fmt::format("      {} particles left through outflow sides (counted in the "
+                        "changes above)\n",
+                        s.outflow_removed)
+          : std::string(),
       directory.string());
   return 0;
 }
 
 int check_command(const std::string& deck, const std::vector<std::string>& sets) {
   const Problem problem = load_deck(deck, sets);
-  HistoryColumns(problem.materials, problem.particles, problem.run.inflow);  // names fit a CSV
+  HistoryColumns(problem.materials, problem.particles, problem.run.inflow, problem.domain);  // names fit a CSV
   std::map<int, std::size_t> per_material;
   for (int m : problem.particles.material) ++per_material[m];
   std::cout << fmt::format("{}: valid, {} particles\n", deck, problem.particles.size());

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "cli_runner.hpp"
 #include "tessera/io/snapshot.hpp"
 
@@ -128,17 +130,17 @@ void expect_identical_particles(const fs::path& a, const fs::path& b) {
 
 // Run to T; run to T/2 and restart from its checkpoint to T: the same bits, the same history.
 // Rebuilding every third step makes the checkpoint fall between rebuilds, on a convected mesh.
-TEST(Cli, RestartContinuesBitForBit) {
-  const std::string deck = kSod + " --quiet --set run.mesh_rebuild_every=3" +
-                           " --set output.snapshot_interval=0.01";
-  const fs::path straight = scratch("straight"), resumed = scratch("resumed");
-  Result r = tessera("run " + deck + " --set run.end_time=0.02 -o " + straight.string());
+void expect_restart_bit_for_bit(const std::string& name, const std::string& deck, double end) {
+  const fs::path straight = scratch(name + "_straight"), resumed = scratch(name + "_resumed");
+  const std::string half = fmt::format(" --set run.end_time={}", 0.5 * end);
+  const std::string full = fmt::format(" --set run.end_time={}", end);
+  Result r = tessera("run " + deck + full + " -o " + straight.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  r = tessera("run " + deck + " --set run.end_time=0.01 -o " + resumed.string());
+  r = tessera("run " + deck + half + " -o " + resumed.string());
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(fs::exists(resumed / "checkpoint.h5"));
   EXPECT_FALSE(fs::exists(resumed / "snapshot_00002.h5"));
-  r = tessera("run " + deck + " --set run.end_time=0.02 -o " + resumed.string() + " --restart " +
+  r = tessera("run " + deck + full + " -o " + resumed.string() + " --restart " +
               (resumed / "checkpoint.h5").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
@@ -147,6 +149,31 @@ TEST(Cli, RestartContinuesBitForBit) {
   expect_identical_particles(straight / "snapshot_00002.h5", resumed / "snapshot_00002.h5");
   EXPECT_EQ(slurp(straight / "history.csv"), slurp(resumed / "history.csv"));
   EXPECT_EQ(slurp(straight / "snapshots.xdmf"), slurp(resumed / "snapshots.xdmf"));
+}
+
+TEST(Cli, RestartContinuesBitForBit) {
+  expect_restart_bit_for_bit("walls",
+                             kSod + " --quiet --set run.mesh_rebuild_every=3" +
+                                 " --set output.snapshot_interval=0.01",
+                             0.02);
+}
+
+// The same with an outflow and a periodic pair: the gas (Toro's test 3 on a coarse lattice)
+// starts leaving after the checkpoint, and what left (history.csv) continues exactly.
+TEST(Cli, RestartWithOutflowAndPeriodicSidesContinuesBitForBit) {
+  expect_restart_bit_for_bit(
+      "boundaries",
+      kSod + " --quiet --set run.mesh_rebuild_every=3 --set output.snapshot_interval=0.012" +
+          " --set region[0].pressure=1000.0 --set region[1].density=1.0" +
+          " --set region[1].pressure=0.01 --set region[0].spacing=0.01" +
+          " --set region[1].spacing=0.01 --set domain.y_max=0.04 --set region[0].y_max=0.04" +
+          " --set region[1].y_max=0.04" +
+          " --set 'domain.boundaries.x_max=\"outflow\"'" +
+          " --set 'domain.boundaries.y_min=\"periodic\"'" +
+          " --set 'domain.boundaries.y_max=\"periodic\"'",
+      0.024);
+  const std::string history = slurp(test_directory() / "boundaries_straight" / "history.csv");
+  EXPECT_NE(history.find("mass_out_x_max"), std::string::npos);
 }
 
 TEST(Cli, RestartFromAFileThatIsNotACheckpointIsStatusTwo) {

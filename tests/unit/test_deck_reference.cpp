@@ -38,7 +38,12 @@ x_min = -0.01
 x_max = 0.01
 y_min = -0.01
 y_max = 0.01
-walls = "reflective"
+
+[domain.boundaries]
+x_min = "wall"
+x_max = "outflow"
+y_min = "wall"
+y_max = "wall"
 
 [[material]]
 name = "gas"
@@ -192,7 +197,7 @@ TEST(DeckReference, DeckUsingEveryOptionLoads) {
   EXPECT_EQ(problem.materials[3].eos->name(), "stiffened_gas");
   EXPECT_DOUBLE_EQ(problem.materials[3].strength->yield_stress({2785.0, 0.0, 0.0, 0.0}), 2.9e8);
   ASSERT_EQ(problem.run.inflow.size(), 1u);
-  EXPECT_EQ(problem.run.inflow[0].wall, Wall::y_max);
+  EXPECT_EQ(problem.run.inflow[0].wall, Side::y_max);
   EXPECT_DOUBLE_EQ(problem.run.inflow[0].speed, 100.0);
   EXPECT_EQ(problem.run.void_control.motion, VoidMotion::paper);
   EXPECT_DOUBLE_EQ(problem.run.void_control.remove_fraction, 0.2);

@@ -141,8 +141,11 @@ TEST(GhostValues, MirrorFlipsTheNormalVelocityOnly) {
   extend_to_ghosts(r.mesh, u, MirrorParity::odd_in_x, ux);
   extend_to_ghosts(r.mesh, u, MirrorParity::odd_in_y, uy);
   for (std::size_t g = 0; g < r.mesh.n_ghosts(); ++g) {
-    EXPECT_EQ(ux[r.mesh.n_cells + g], r.mesh.ghost_flip_x[g] ? -1.0 : 1.0);
-    EXPECT_EQ(uy[r.mesh.n_cells + g], r.mesh.ghost_flip_y[g] ? -1.0 : 1.0);
+    // A walled box: every image is a mirror, and the mirrored axes are the flipped ones.
+    EXPECT_EQ(r.mesh.ghost_flip_u[g], r.mesh.ghost_mirror_x[g]);
+    EXPECT_EQ(r.mesh.ghost_flip_v[g], r.mesh.ghost_mirror_y[g]);
+    EXPECT_EQ(ux[r.mesh.n_cells + g], r.mesh.ghost_flip_u[g] ? -1.0 : 1.0);
+    EXPECT_EQ(uy[r.mesh.n_cells + g], r.mesh.ghost_flip_v[g] ? -1.0 : 1.0);
   }
 }
 

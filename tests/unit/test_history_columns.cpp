@@ -63,7 +63,7 @@ TEST(MaterialEnergies, SumsEachMaterialAndTheVoidApart) {
 }
 
 TEST(HistoryColumns, MaterialsOfMatterThenTheVoid) {
-  const HistoryColumns columns(three_materials(), sample(), {});
+  const HistoryColumns columns(three_materials(), sample(), {}, Domain{});
   EXPECT_EQ(columns.names(),
             (std::vector<std::string>{"plastic_work", "max_volume_error_surface",
                                       "kinetic_energy_projectile", "internal_energy_projectile",
@@ -74,7 +74,7 @@ TEST(HistoryColumns, MaterialsOfMatterThenTheVoid) {
 TEST(HistoryColumns, NoVoidNoVoidColumns) {
   Particles p = sample();
   p.resize(3);
-  const HistoryColumns columns(three_materials(), p, {});
+  const HistoryColumns columns(three_materials(), p, {}, Domain{});
   EXPECT_EQ(columns.names().size(), 6u);
   EXPECT_EQ(columns.names().back(), "internal_energy_target");
 }
@@ -85,14 +85,14 @@ TEST(HistoryColumns, AnInflowOfMatterGivesItsMaterialColumns) {
   InflowSpec inflow;
   inflow.material = 2;
   inflow.is_void = false;
-  const HistoryColumns columns(three_materials("gas"), p, {inflow});
+  const HistoryColumns columns(three_materials("gas"), p, {inflow}, Domain{});
   EXPECT_EQ(columns.names().back(), "internal_energy_gas");
 }
 
 TEST(HistoryColumns, FillSetsTheValuesInColumnOrder) {
-  HistoryColumns columns(three_materials(), sample(), {});
+  HistoryColumns columns(three_materials(), sample(), {}, Domain{});
   HistoryRow row;
-  columns.fill(row, sample(), 1.5, 0.25);
+  columns.fill(row, sample(), 1.5, 0.25, BoundaryFlow{});
   ASSERT_EQ(row.extra.size(), columns.names().size());
   const std::vector<double> expected = {1.5, 0.25, 27.0, 23.0, 2.0, 2.0, 3.0, 9.0};
   for (std::size_t k = 0; k < expected.size(); ++k) {
@@ -100,17 +100,35 @@ TEST(HistoryColumns, FillSetsTheValuesInColumnOrder) {
     EXPECT_DOUBLE_EQ(row.extra[k].value, expected[k]) << row.extra[k].name;
   }
   const double* first = &row.extra[0].value;
-  columns.fill(row, sample(), 2.0, 0.5);  // the second row reuses the first's columns
+  columns.fill(row, sample(), 2.0, 0.5, BoundaryFlow{});  // the second row reuses the first's columns
   EXPECT_EQ(&row.extra[0].value, first);
   EXPECT_DOUBLE_EQ(row.extra[0].value, 2.0);
+}
+
+TEST(HistoryColumns, EachOutflowSideCountsWhatLeftThroughIt) {
+  Domain domain;
+  domain.boundary[static_cast<int>(Side::x_max)] = BoundaryKind::outflow;
+  domain.boundary[static_cast<int>(Side::y_min)] = BoundaryKind::periodic;
+  domain.boundary[static_cast<int>(Side::y_max)] = BoundaryKind::periodic;
+  HistoryColumns columns(three_materials(), sample(), {}, domain);
+  const std::vector<std::string> tail(columns.names().end() - 4, columns.names().end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"mass_out_x_max", "momentum_x_out_x_max",
+                                            "momentum_y_out_x_max", "energy_out_x_max"}));
+  BoundaryFlow flow;
+  flow.mass[static_cast<int>(Side::x_max)] = 0.5;
+  flow.energy[static_cast<int>(Side::x_max)] = 7.0;
+  HistoryRow row;
+  columns.fill(row, sample(), 0.0, 0.0, flow);
+  EXPECT_EQ(row.extra[row.extra.size() - 4].value, 0.5);
+  EXPECT_EQ(row.extra.back().value, 7.0);
 }
 
 TEST(HistoryColumns, MatterNamedVoidOrANameWithACommaIsAnInputError) {
   MaterialTable table = three_materials("gas");
   table[0].name = "void";  // makes non-void particles, and the problem has void
-  EXPECT_THROW(HistoryColumns(table, sample(), {}), InputError);
+  EXPECT_THROW(HistoryColumns(table, sample(), {}, Domain{}), InputError);
   table[0].name = "a,b";
-  EXPECT_THROW(HistoryColumns(table, sample(), {}), InputError);
+  EXPECT_THROW(HistoryColumns(table, sample(), {}, Domain{}), InputError);
 }
 
 // A small two-material impact with void around (a few hundred particles, 60 steps): every row

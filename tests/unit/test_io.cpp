@@ -43,10 +43,16 @@ Mesh two_square_mesh() {
   Mesh m;
   m.n_cells = 2;
   m.ghost_source = {0, 0, 0, 1, 1, 1};
-  m.ghost_flip_x = {1, 0, 0, 1, 0, 0};
-  m.ghost_flip_y = {0, 1, 1, 0, 1, 1};
-  m.ghost_mirror_x = {0.0, 0.0, 0.0, 2.0, 0.0, 0.0};
-  m.ghost_mirror_y = {0.0, 0.0, 1.0, 0.0, 0.0, 1.0};
+  m.ghost_mirror_x = {1, 0, 0, 1, 0, 0};
+  m.ghost_mirror_y = {0, 1, 1, 0, 1, 1};
+  m.ghost_shift_x = {0.0, 0.0, 0.0, 4.0, 0.0, 0.0};
+  m.ghost_shift_y = {0.0, 0.0, 2.0, 0.0, 0.0, 2.0};
+  m.ghost_flip_u = m.ghost_mirror_x;
+  m.ghost_flip_v = m.ghost_mirror_y;
+  m.ghost_boundary.assign(6, static_cast<std::uint8_t>(BoundaryKind::wall));
+  m.ghost_side = {static_cast<std::uint8_t>(Side::x_min), static_cast<std::uint8_t>(Side::y_min),
+                  static_cast<std::uint8_t>(Side::y_max), static_cast<std::uint8_t>(Side::x_max),
+                  static_cast<std::uint8_t>(Side::y_min), static_cast<std::uint8_t>(Side::y_max)};
   m.cell_area = {1.0, 1.0};
   m.vertex_x = {0, 1, 2, 0, 1, 2};
   m.vertex_y = {0, 0, 0, 1, 1, 1};
@@ -296,7 +302,7 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
     EXPECT_TRUE(dataset.starts_with('/')) << dataset;
     ++references;
   }
-  EXPECT_EQ(references, 2u * 17u);  // topology, geometry, 14 scalars, velocity
+  EXPECT_EQ(references, 2u * 18u);  // topology, geometry, 15 scalars, velocity
 }
 
 TEST_F(IoTest, CsvExportHasHeaderAndOneRowPerParticle) {

@@ -1,4 +1,4 @@
-// Voronoi mesh: closure, consistency and independence of particle order (docs/method.md, "Walls",
+// Voronoi mesh: closure, consistency and independence of particle order (docs/method.md, "Boundaries",
 // "Degenerate lattices", "Vertex motion between rebuilds").
 #include <gtest/gtest.h>
 

@@ -48,7 +48,7 @@ Particles lattice(const Domain& d, const Domain& solid, double void_u) {
 // Void entering through the whole x_min wall.
 InflowSpec void_inflow(const Domain& d, double speed) {
   InflowSpec spec;
-  spec.wall = Wall::x_min;
+  spec.wall = Side::x_min;
   spec.from = d.y_min;
   spec.to = d.y_max;
   spec.speed = speed;

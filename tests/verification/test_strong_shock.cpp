@@ -1,7 +1,8 @@
 // Verification: a strong planar shock stays planar. Toro's test 3 (Riemann Solvers and Numerical
 // Methods for Fluid Dynamics, table 4.1): ideal gas, gamma = 1.4, (rho, u, p) = (1, 0, 1000) |
 // (1, 0, 0.01) at x = 0.5, t = 0.012 s, in the channel [0, 1] x [0, 0.05] with reflective walls,
-// lattice spacing 0.0025 (8,000 particles square, 9,178 hexagonal), MUSCL, CFL 0.3.
+// lattice spacing 0.0025 (8,000 particles square, 9,178 hexagonal), MUSCL, CFL 0.3; and on the
+// hexagonal lattice between periodic sides (24 rows, 0.0520 m high, 9,576 particles).
 // Exact: p* = 460.894, u* = 19.5975, shocked density 5.99924, shock speed 23.5160.
 //
 // The flow is one-dimensional, so the transverse velocity v and the scatter of the shocked
@@ -38,14 +39,26 @@ const ExactRiemannProblem& exact_toro3() {
   return exact;
 }
 
-// Toro 3 from examples/sod.toml with the states, time, CFL and lattice replaced.
-Particles run_toro3(const std::string& lattice) {
+// The channel's height: kHeight between walls; between periodic sides, 24 rows of the
+// hexagonal lattice (0.0520 m), so that the lattice continues across the seam.
+double channel_height(const std::string& lattice, bool periodic) {
+  return periodic && lattice == "hexagonal" ? 24.0 * 0.5 * std::sqrt(3.0) * kSpacing : kHeight;
+}
+
+// Toro 3 from examples/sod.toml with the states, time, CFL and lattice replaced; with
+// `periodic`, the channel's sides y_min, y_max are a periodic pair instead of walls.
+Particles run_toro3(const std::string& lattice, bool periodic) {
+  const double height = channel_height(lattice, periodic);
   std::vector<std::string> overrides = {
       fmt::format("run.end_time={}", kEndTime), "run.cfl=0.3", "run.reconstruction=\"muscl\"",
-      fmt::format("domain.y_max={}", kHeight), "region[0].pressure=1000.0",
+      fmt::format("domain.y_max={}", height), "region[0].pressure=1000.0",
       "region[1].density=1.0", "region[1].pressure=0.01"};
+  if (periodic) {
+    overrides.push_back("domain.boundaries.y_min=\"periodic\"");
+    overrides.push_back("domain.boundaries.y_max=\"periodic\"");
+  }
   for (int r = 0; r < 2; ++r) {
-    overrides.push_back(fmt::format("region[{}].y_max={}", r, kHeight));
+    overrides.push_back(fmt::format("region[{}].y_max={}", r, height));
     overrides.push_back(fmt::format("region[{}].spacing={}", r, kSpacing));
     overrides.push_back(fmt::format("region[{}].lattice=\"{}\"", r, lattice));
   }
@@ -57,7 +70,13 @@ Particles run_toro3(const std::string& lattice) {
   return sim.particles();
 }
 
-class StrongShock : public ::testing::TestWithParam<std::string> {};
+struct Channel {
+  std::string lattice;
+  bool periodic;  // sides y_min, y_max a periodic pair (else walls)
+  std::string name() const { return lattice + (periodic ? "_periodic" : "_walls"); }
+};
+
+class StrongShock : public ::testing::TestWithParam<Channel> {};
 
 TEST_P(StrongShock, StaysPlanarOnTheLattice) {
   const ExactRiemannProblem& exact = exact_toro3();
@@ -68,7 +87,10 @@ TEST_P(StrongShock, StaysPlanarOnTheLattice) {
   ASSERT_NEAR(rho_shocked, 5.99924, 1e-4);
   const double rho_lowest = exact.sample(0.5 * u_star).density;  // the rarefied gas, 0.57506
 
-  const Particles p = run_toro3(GetParam());
+  const Channel& channel = GetParam();
+  const bool square = channel.lattice == "square";
+  const double height = channel_height(channel.lattice, channel.periodic);
+  const Particles p = run_toro3(channel.lattice, channel.periodic);
   // The shocked slab between the contact and the shock, away from both.
   const double slab_begin = kDiaphragm + u_star * kEndTime + 0.005;
   const double slab_end = kDiaphragm + kShockSpeed * kEndTime - 0.01;
@@ -88,30 +110,36 @@ TEST_P(StrongShock, StaysPlanarOnTheLattice) {
   const double mean = sum / n;
   const double scatter = std::sqrt(std::max(0.0, sum_sq / n - mean * mean)) / mean;
   // Mean |rho - rho_exact| over the tube, as a fraction of the density range of the solution.
-  const double l1_fraction = l1 / (1.0 * kHeight) / (rho_shocked - rho_lowest);
+  const double l1_fraction = l1 / (1.0 * height) / (rho_shocked - rho_lowest);
   std::printf("Toro 3 %s: %zu particles, max |v| / u* = %.3g (shocked slab %.3g), slab: %.0f "
               "particles, mean rho %.5f (exact %.5f), scatter %.3f%%, L1(rho) %.3f%% of the "
               "range\n",
-              GetParam().c_str(), p.size(), fastest_v / u_star, fastest_v_slab / u_star, n, mean,
+              channel.name().c_str(), p.size(), fastest_v / u_star, fastest_v_slab / u_star, n, mean,
               rho_shocked, 100.0 * scatter, 100.0 * l1_fraction);
   ASSERT_GT(n, 1000.0);
   EXPECT_NEAR(mean, rho_shocked, 0.01 * rho_shocked);
-  // The aim is a scatter below 1 %. The square lattice reaches 0.18 %; the hexagonal one
-  // 1.14 %, above it: its wall rows (below) disturb the slab, the more so as the wall cells
-  // follow the walls' kinematics (docs/method.md, "Particle motion"; 0.59 % without that).
-  EXPECT_LT(scatter, GetParam() == "square" ? 0.01 : 0.0125);
+  // The aim is a scatter below 1 %. The square lattice reaches 0.18 %, the hexagonal one
+  // between periodic sides 0.25 %; between walls the hexagonal lattice reaches 1.14 %, above the
+  // aim: its wall rows (below) disturb the slab, the more so as the wall cells follow the
+  // walls' kinematics (docs/method.md, "Particle motion"; 0.59 % without that).
+  const bool hexagonal_walls = !square && !channel.periodic;
+  EXPECT_LT(scatter, hexagonal_walls ? 0.0125 : 0.01);
   EXPECT_LT(l1_fraction, 0.02);
-  EXPECT_LT(fastest_v_slab, (GetParam() == "square" ? 1e-3 : 2e-3) * u_star);
-  // Anywhere: on the square lattice the flow is 1-D up to round-off (observed 6e-7 u*). The
-  // hexagonal lattice cannot continue through a wall between two rows (a row and its mirror
-  // image are not staggered), so the wall rows' cells differ from the others and the front
-  // sets them moving across the channel as it passes, at first order too: 2.3 % of u*
-  // observed at the front in the two rows next to each wall, 0.3 % in the other rows.
-  EXPECT_LT(fastest_v, (GetParam() == "square" ? 1e-3 : 3e-2) * u_star);
+  EXPECT_LT(fastest_v_slab, (hexagonal_walls ? 2e-3 : 1e-3) * u_star);
+  // Anywhere: on the square lattice the flow is 1-D up to round-off (observed 6e-7 u*), and so
+  // on the hexagonal lattice between periodic sides (2e-14 u*): the scheme keeps the shock
+  // planar on either lattice, and what remains is the walls'. Between walls the hexagonal lattice
+  // cannot continue through a wall (a row and its mirror image are not staggered), so the wall
+  // rows' cells differ from the others and the front sets them moving across the channel as it
+  // passes, at first order too: 2.3 % of u* observed at the front in the two rows next to each
+  // wall, 0.3 % in the other rows.
+  EXPECT_LT(fastest_v, (hexagonal_walls ? 3e-2 : 1e-3) * u_star);
 }
 
-INSTANTIATE_TEST_SUITE_P(Lattices, StrongShock, ::testing::Values("square", "hexagonal"),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Lattices, StrongShock,
+                         ::testing::Values(Channel{"square", false}, Channel{"hexagonal", false},
+                                           Channel{"hexagonal", true}),
+                         [](const auto& info) { return info.param.name(); });
 
 }  // namespace
 }  // namespace tessera

@@ -66,7 +66,7 @@ TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
   // The gas keeps streaming in through the far wall (section 4.4's inflow aperture), so the
   // tube stays full instead of a rarefaction opening behind the gas.
   InflowSpec inflow;
-  inflow.wall = Wall::x_max;
+  inflow.wall = Side::x_max;
   inflow.from = 0.0;
   inflow.to = height;
   inflow.speed = u0;

@@ -3,7 +3,9 @@
 namespace tessera {
 
 void Particles::resize(std::size_t n) {
+  const std::size_t before = size();
   for_each_particle_array(*this, [n](const char*, auto& values) { values.resize(n, 0); });
+  for (std::size_t i = before; i < n; ++i) id[i] = next_id++;
 }
 
 void Particles::move_particle(std::size_t from, std::size_t to) {

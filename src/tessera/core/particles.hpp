@@ -21,10 +21,13 @@ struct Particles {
   std::vector<double> deviatoric_xx, deviatoric_yy, deviatoric_xy;  // [Pa]
   std::vector<double> plastic_strain;                                // [-]
   // Identity.
+  std::vector<long> id;               // never changes, never reused (outputs, probes)
   std::vector<int> material;         // index into the material table
   std::vector<std::uint8_t> is_void;  // 1 for void particles (section 3.5)
+  long next_id = 0;                   // the id the next new particle gets
 
   std::size_t size() const { return x.size(); }
+  // New entries are zero but for their ids, next_id onwards; shrinking keeps the first n.
   void resize(std::size_t n);
 
   // Appends one particle with zero deviatoric stress and plastic strain; pressure and sound
@@ -60,11 +63,12 @@ inline constexpr ParticleArray kParticleArrays[] = {
     {"plastic_strain", &Particles::plastic_strain}};
 
 // Calls visit(name, array) for every per-particle array, the doubles of kParticleArrays then
-// material and is_void. Resizing, copying and every file go through it, so a new array is one
+// id, material and is_void. Resizing, copying and every file go through it, so a new array is one
 // more entry here. `SomeParticles` is Particles or const Particles.
 template <class SomeParticles, class Visit>
 void for_each_particle_array(SomeParticles& particles, Visit visit) {
   for (const ParticleArray& array : kParticleArrays) visit(array.name, particles.*array.member);
+  visit("id", particles.id);
   visit("material", particles.material);
   visit("is_void", particles.is_void);
 }

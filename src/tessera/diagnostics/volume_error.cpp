@@ -22,8 +22,8 @@ std::vector<double> volume_errors(const Particles& particles, const Mesh& mesh) 
 double largest_surface_volume_error(const Mesh& mesh, const Particles& particles) {
   double largest = 0.0;
   for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
-    if (mesh.is_wall_face(f)) continue;
-    const int l = mesh.face_left[f], r = mesh.face_right[f];
+    if (mesh.is_boundary_face(f)) continue;
+    const int l = mesh.face_left[f], r = mesh.particle_of(mesh.face_right[f]);
     if (particles.is_void[l] == particles.is_void[r]) continue;
     largest = std::max(largest, std::abs(volume_error(mesh, particles, particles.is_void[l] ? r : l)));
   }

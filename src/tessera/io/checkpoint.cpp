@@ -1,6 +1,7 @@
 #include "tessera/io/checkpoint.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -19,13 +20,13 @@ namespace {
 namespace fs = std::filesystem;
 using namespace hdf5;
 
-constexpr int kCheckpointVersion = 1;
+constexpr int kCheckpointVersion = 2;  // 2: particle ids, the ghost map, the boundary flow
 
 template <class Owner, class T>
 using Column = std::pair<const char*, std::vector<T> Owner::*>;
 
 constexpr Column<Mesh, double> kMeshDoubles[] = {
-    {"ghost_mirror_x", &Mesh::ghost_mirror_x}, {"ghost_mirror_y", &Mesh::ghost_mirror_y},
+    {"ghost_shift_x", &Mesh::ghost_shift_x},   {"ghost_shift_y", &Mesh::ghost_shift_y},
     {"cell_area", &Mesh::cell_area},           {"face_length", &Mesh::face_length},
     {"face_normal_x", &Mesh::face_normal_x},   {"face_normal_y", &Mesh::face_normal_y},
     {"face_mid_x", &Mesh::face_mid_x},         {"face_mid_y", &Mesh::face_mid_y},
@@ -38,8 +39,16 @@ constexpr Column<Mesh, int> kMeshInts[] = {
     {"face_vertex_b", &Mesh::face_vertex_b},       {"cell_face_offset", &Mesh::cell_face_offset},
     {"cell_faces", &Mesh::cell_faces},             {"vertex_point", &Mesh::vertex_point}};
 
-constexpr Column<Mesh, std::uint8_t> kMeshFlags[] = {{"ghost_flip_x", &Mesh::ghost_flip_x},
-                                                     {"ghost_flip_y", &Mesh::ghost_flip_y}};
+constexpr Column<Mesh, std::uint8_t> kMeshFlags[] = {
+    {"ghost_mirror_x", &Mesh::ghost_mirror_x}, {"ghost_mirror_y", &Mesh::ghost_mirror_y},
+    {"ghost_flip_u", &Mesh::ghost_flip_u},     {"ghost_flip_v", &Mesh::ghost_flip_v},
+    {"ghost_boundary", &Mesh::ghost_boundary}, {"ghost_side", &Mesh::ghost_side}};
+
+constexpr std::pair<const char*, std::array<double, 4> BoundaryFlow::*> kFlowColumns[] = {
+    {"mass", &BoundaryFlow::mass},
+    {"momentum_x", &BoundaryFlow::momentum_x},
+    {"momentum_y", &BoundaryFlow::momentum_y},
+    {"energy", &BoundaryFlow::energy}};
 
 std::vector<std::uint8_t> constraint_codes(const std::vector<VertexConstraint>& constraints) {
   std::vector<std::uint8_t> codes(constraints.size());
@@ -77,8 +86,19 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_attribute(file, "steps_since_rebuild", s.steps_since_rebuild);
   write_attribute(file, "void_removed", s.void_removed);
   write_attribute(file, "void_added", s.void_added);
+  write_attribute(file, "outflow_removed", s.outflow_removed);
+
+  create_group(file, "/boundary_flow");
+  for (const auto& [name, member] : kFlowColumns) {
+    const std::array<double, 4>& values = s.boundary_flow.*member;
+    write_vector(file, fmt::format("/boundary_flow/{}", name), std::vector<double>(values.begin(), values.end()));
+  }
 
   create_group(file, "/particles");
+  {
+    Handle particles = open_group(file, "/particles");
+    write_attribute(particles, "next_id", s.particles.next_id);
+  }
   for_each_particle_array(s.particles, [&](const char* name, const auto& values) {
     write_vector(file, fmt::format("/particles/{}", name), values);
   });
@@ -134,12 +154,21 @@ Checkpoint read_file(hid_t file) {
   s.steps_since_rebuild = read_attribute<int>(file, "steps_since_rebuild");
   s.void_removed = read_attribute<long>(file, "void_removed");
   s.void_added = read_attribute<long>(file, "void_added");
+  s.outflow_removed = read_attribute<long>(file, "outflow_removed");
+  for (const auto& [name, member] : kFlowColumns) {
+    const auto values = read_vector<double>(file, fmt::format("/boundary_flow/{}", name), 4);
+    std::copy(values.begin(), values.end(), (s.boundary_flow.*member).begin());
+  }
 
   const std::size_t n = read_vector<double>(file, "/particles/x").size();
   for_each_particle_array(s.particles, [&](const char* name, auto& values) {
     using Element = typename std::decay_t<decltype(values)>::value_type;
     values = read_vector<Element>(file, fmt::format("/particles/{}", name), n);
   });
+  {
+    Handle particles = open_group(file, "/particles");
+    s.particles.next_id = read_attribute<long>(particles, "next_id");
+  }
 
   Handle mesh = open_group(file, "/mesh");
   s.mesh.n_cells = static_cast<std::size_t>(read_attribute<long>(mesh, "n_cells"));

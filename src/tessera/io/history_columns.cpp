@@ -21,7 +21,7 @@ void check_column_name(const std::string& name) {
 }  // namespace
 
 HistoryColumns::HistoryColumns(const MaterialTable& materials, const Particles& initial,
-                               const std::vector<InflowSpec>& inflow)
+                               const std::vector<InflowSpec>& inflow, const Domain& domain)
     : has_void_(problem_has_void(initial, inflow)), energies_(materials.size()) {
   names_ = {"plastic_work", "max_volume_error_surface"};
   const std::vector<std::uint8_t> matter = materials_with_matter(initial, materials.size(), inflow);
@@ -43,10 +43,16 @@ HistoryColumns::HistoryColumns(const MaterialTable& materials, const Particles& 
     names_.push_back(fmt::format("kinetic_energy_{}", kVoidName));
     names_.push_back(fmt::format("internal_energy_{}", kVoidName));
   }
+  for (const Side side : kSides) {
+    if (domain.kind(side) != BoundaryKind::outflow) continue;
+    outflow_sides_.push_back(side);
+    for (const char* quantity : {"mass", "momentum_x", "momentum_y", "energy"})
+      names_.push_back(fmt::format("{}_out_{}", quantity, side_name(side)));
+  }
 }
 
 void HistoryColumns::fill(HistoryRow& row, const Particles& particles, double plastic_work,
-                          double max_volume_error_surface) {
+                          double max_volume_error_surface, const BoundaryFlow& flow) {
   if (row.extra.size() != names_.size()) {
     row.extra.clear();
     for (const std::string& name : names_) row.extra.push_back({name, 0.0});
@@ -62,6 +68,13 @@ void HistoryColumns::fill(HistoryRow& row, const Particles& particles, double pl
   if (has_void_) {
     row.extra[k++].value = energies_.void_particles().kinetic;
     row.extra[k++].value = energies_.void_particles().internal;
+  }
+  for (const Side side : outflow_sides_) {
+    const int s = static_cast<int>(side);
+    row.extra[k++].value = flow.mass[s];
+    row.extra[k++].value = flow.momentum_x[s];
+    row.extra[k++].value = flow.momentum_y[s];
+    row.extra[k++].value = flow.energy[s];
   }
 }
 

@@ -34,9 +34,7 @@ ProbeRecorder::ProbeRecorder(const std::filesystem::path& path, std::vector<Prob
     : path_(path), probes_(std::move(probes)) {
   if (probes_.empty()) return;
   for (const ProbeSpec& probe : probes_) {
-    const std::size_t nearest = nearest_material_particle(initial, probe.x, probe.y);
-    material_rank_.push_back(static_cast<std::size_t>(
-        std::count(initial.is_void.begin(), initial.is_void.begin() + nearest, 0)));
+    particle_id_.push_back(initial.id[nearest_material_particle(initial, probe.x, probe.y)]);
     for (const std::string& name : probe.fields) {
       const auto field = find_particle_field(name);
       assert(field);
@@ -74,12 +72,10 @@ std::uintmax_t ProbeRecorder::bytes() const {
 
 void ProbeRecorder::write(double time, const Particles& particles) {
   if (probes_.empty()) return;
-  // The material particles keep their order whatever void particles are removed or added.
-  index_of_rank_.clear();
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    if (!particles.is_void[i]) index_of_rank_.push_back(i);
   for (std::size_t k = 0; k < probes_.size(); ++k) {
-    const std::size_t i = index_of_rank_.at(material_rank_[k]);
+    const auto found = std::find(particles.id.begin(), particles.id.end(), particle_id_[k]);
+    if (found == particles.id.end()) continue;  // the particle has left through an outflow
+    const auto i = static_cast<std::size_t>(found - particles.id.begin());
     std::string line = fmt::format("{:.17g},{},{:.17g},{:.17g}", time, probes_[k].name,
                                    particles.x[i], particles.y[i]);
     for (std::size_t c = 0; c < columns_.size(); ++c) {

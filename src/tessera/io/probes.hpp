@@ -3,9 +3,10 @@
 // particle, the non-void particle nearest its position at t = 0, and every row records, for
 // one probe at one time, that particle's position and the fields any probe asked for:
 //   time,probe,x,y,<field>,...
-// Material particles are never removed and keep their order, so a probe keeps its particle
-// when void particles come and go. The field columns are the union of the probes' fields in the order they are first asked
-// for; a probe leaves the fields it did not ask for empty.
+// A probe knows its particle by id, so it keeps it when others come and go; once its particle
+// has left through an outflow side the probe writes no more rows. The field columns are the
+// union of the probes' fields in the order they are first asked for; a probe leaves the fields
+// it did not ask for empty.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -48,10 +49,9 @@ class ProbeRecorder {
 
   std::filesystem::path path_;
   std::vector<ProbeSpec> probes_;
-  // The particle each probe follows, as its rank among the material (non-void) particles:
-  // void particles come and go (solver/void_population.hpp), the material ones keep their order.
-  std::vector<std::size_t> material_rank_;
-  std::vector<std::size_t> index_of_rank_;  // work array
+  // The id of the particle each probe follows (core/particles.hpp): void particles come and
+  // go (solver/void_population.hpp) and material ones may leave through an outflow.
+  std::vector<long> particle_id_;
   std::vector<ParticleField> columns_;
   std::vector<std::vector<bool>> records_column_;  // [probe][column]
   std::FILE* file_ = nullptr;

@@ -3,7 +3,9 @@
 #include <cassert>
 #include <cstdint>
 #include <iterator>
+#include <numeric>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -23,7 +25,7 @@ namespace fs = std::filesystem;
 using namespace hdf5;
 
 constexpr const char* snapshot_format = "tessera-snapshot";
-constexpr int snapshot_format_version = 1;
+constexpr int snapshot_format_version = 2;  // 2: particle ids
 constexpr int xdmf_polygon = 3;  // XDMF cell type id of a polygon in a Mixed topology
 
 template <class T>
@@ -115,6 +117,11 @@ SnapshotData read_snapshot_file(hid_t file) {
   Particles& p = data.particles;
   for_each_particle_array(p, [&](const char* name, auto& values) {
     using Element = typename std::decay_t<decltype(values)>::value_type;
+    if (version < 2 && std::string_view(name) == "id") {
+      values.resize(n);  // before ids, a snapshot's particles were known by their order
+      std::iota(values.begin(), values.end(), Element{0});
+      return;
+    }
     values = read_field<Element>(file, name, n);
   });
   data.volume_error = read_field<double>(file, "volume_error", n);
@@ -137,7 +144,7 @@ constexpr XdmfScalar xdmf_scalars[] = {
     {"sound_speed", "Float", 8},   {"plastic_strain", "Float", 8}, {"volume_error", "Float", 8},
     {"deviatoric_xx", "Float", 8}, {"deviatoric_yy", "Float", 8}, {"deviatoric_xy", "Float", 8},
     {"stress_xx", "Float", 8},     {"stress_yy", "Float", 8},     {"von_mises", "Float", 8},
-    {"material", "Int", 4},        {"is_void", "UChar", 1}};
+    {"id", "Int", 8},              {"material", "Int", 4},       {"is_void", "UChar", 1}};
 
 std::string xml_escaped(const std::string& text) {
   std::string escaped;

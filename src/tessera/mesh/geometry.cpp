@@ -14,8 +14,8 @@ void update_point_positions(const Particles& particles, const Mesh& mesh, PointP
   }
   for (std::size_t g = 0; g < mesh.n_ghosts(); ++g) {
     const int s = mesh.ghost_source[g];
-    points.x[n + g] = mesh.ghost_flip_x[g] ? 2.0 * mesh.ghost_mirror_x[g] - particles.x[s] : particles.x[s];
-    points.y[n + g] = mesh.ghost_flip_y[g] ? 2.0 * mesh.ghost_mirror_y[g] - particles.y[s] : particles.y[s];
+    points.x[n + g] = (mesh.ghost_mirror_x[g] ? -particles.x[s] : particles.x[s]) + mesh.ghost_shift_x[g];
+    points.y[n + g] = (mesh.ghost_mirror_y[g] ? -particles.y[s] : particles.y[s]) + mesh.ghost_shift_y[g];
   }
 }
 
@@ -74,7 +74,8 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
     const int l = mesh.face_left[f], r = mesh.face_right[f];
     const double separation =
         dy * (points.x[r] - points.x[l]) - dx * (points.y[r] - points.y[l]);
-    const bool free_face = tangle_allowed(l) && (mesh.is_wall_face(f) || tangle_allowed(r));
+    const bool free_face =
+        tangle_allowed(l) && (mesh.is_boundary_face(f) || tangle_allowed(mesh.particle_of(r)));
     valid = valid && (separation > 0.0 || free_face);
   }
   const auto n_cells = static_cast<long>(mesh.n_cells);

@@ -51,40 +51,89 @@ struct UnionFind {
   }
 };
 
-void add_ghost(Mesh& mesh, int source, bool flip_x, double mirror_x, bool flip_y, double mirror_y) {
-  mesh.ghost_source.push_back(source);
-  mesh.ghost_flip_x.push_back(flip_x ? 1 : 0);
-  mesh.ghost_flip_y.push_back(flip_y ? 1 : 0);
-  mesh.ghost_mirror_x.push_back(mirror_x);
-  mesh.ghost_mirror_y.push_back(mirror_y);
+// One axis's images of a coordinate: none, or across the low or the high side.
+struct AxisImage {
+  bool mirror = false;
+  double shift = 0.0;
+  bool flip = false;  // the velocity component along the axis reverses (a wall)
+  BoundaryKind kind = BoundaryKind::wall;
+  Side side = Side::x_min;
+};
+
+// The image across `side` (at `position`) of an axis whose length is `length`: a mirror for a
+// wall or an outflow, a translation by the length for a periodic pair (onto the far side).
+AxisImage image_across(const Domain& d, Side side, double position, double length, bool low) {
+  const BoundaryKind kind = d.kind(side);
+  if (kind == BoundaryKind::periodic) {
+    // The image of a particle near the low side lies beyond the high one, and its faces there.
+    const auto axis_base = static_cast<int>(side) & ~1;
+    return {false, low ? length : -length, false, kind, static_cast<Side>(axis_base + (low ? 1 : 0))};
+  }
+  return {true, 2.0 * position, kind == BoundaryKind::wall, kind, side};
 }
 
-// Mirror images across each wall of every particle within `band` of it; double images at the
-// corners (docs/method.md, "Walls").
-void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh) {
+// The stronger of two kinds, for a corner image (its faces have no length).
+BoundaryKind stronger(BoundaryKind a, BoundaryKind b) {
+  auto rank = [](BoundaryKind k) { return k == BoundaryKind::wall ? 2 : k == BoundaryKind::outflow ? 1 : 0; };
+  return rank(a) >= rank(b) ? a : b;
+}
+
+void clear_ghosts(Mesh& mesh) {
+  for (auto* a : {&mesh.ghost_mirror_x, &mesh.ghost_mirror_y, &mesh.ghost_flip_u, &mesh.ghost_flip_v,
+                  &mesh.ghost_boundary, &mesh.ghost_side})
+    a->clear();
   mesh.ghost_source.clear();
-  mesh.ghost_flip_x.clear();
-  mesh.ghost_flip_y.clear();
-  mesh.ghost_mirror_x.clear();
-  mesh.ghost_mirror_y.clear();
+  mesh.ghost_shift_x.clear();
+  mesh.ghost_shift_y.clear();
+}
+
+void add_ghost(Mesh& mesh, int source, const AxisImage* x, const AxisImage* y) {
+  mesh.ghost_source.push_back(source);
+  mesh.ghost_mirror_x.push_back(x && x->mirror ? 1 : 0);
+  mesh.ghost_mirror_y.push_back(y && y->mirror ? 1 : 0);
+  mesh.ghost_shift_x.push_back(x ? x->shift : 0.0);
+  mesh.ghost_shift_y.push_back(y ? y->shift : 0.0);
+  mesh.ghost_flip_u.push_back(x && x->flip ? 1 : 0);
+  mesh.ghost_flip_v.push_back(y && y->flip ? 1 : 0);
+  const BoundaryKind kind = x && y ? stronger(x->kind, y->kind) : x ? x->kind : y->kind;
+  mesh.ghost_boundary.push_back(static_cast<std::uint8_t>(kind));
+  mesh.ghost_side.push_back(static_cast<std::uint8_t>(x ? x->side : y->side));
+}
+
+// The images of every particle within `band` of a side: mirrors across walls and outflows,
+// translations across periodic pairs, and the products of the two axes' images at the corners
+// (docs/method.md, "Boundaries").
+void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh) {
+  clear_ghosts(mesh);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const int s = static_cast<int>(i);
     const bool near_x[2] = {p.x[i] - d.x_min < band, d.x_max - p.x[i] < band};
     const bool near_y[2] = {p.y[i] - d.y_min < band, d.y_max - p.y[i] < band};
-    const double wall_x[2] = {d.x_min, d.x_max};
-    const double wall_y[2] = {d.y_min, d.y_max};
+    const AxisImage x_images[2] = {image_across(d, Side::x_min, d.x_min, d.width(), true),
+                                   image_across(d, Side::x_max, d.x_max, d.width(), false)};
+    const AxisImage y_images[2] = {image_across(d, Side::y_min, d.y_min, d.height(), true),
+                                   image_across(d, Side::y_max, d.y_max, d.height(), false)};
+    const int s = static_cast<int>(i);
+    // (This order of the images keeps the triangulation of co-circular lattices as it was.)
     for (int a = 0; a < 2; ++a) {
-      if (near_x[a]) add_ghost(mesh, s, true, wall_x[a], false, 0.0);
-      if (near_y[a]) add_ghost(mesh, s, false, 0.0, true, wall_y[a]);
+      if (near_x[a]) add_ghost(mesh, s, &x_images[a], nullptr);
+      if (near_y[a]) add_ghost(mesh, s, nullptr, &y_images[a]);
       for (int b = 0; b < 2; ++b)
-        if (near_x[a] && near_y[b]) add_ghost(mesh, s, true, wall_x[a], true, wall_y[b]);
+        if (near_x[a] && near_y[b]) add_ghost(mesh, s, &x_images[a], &y_images[b]);
     }
   }
 }
 
+// Inside the box: strictly between the sides of a wall or outflow axis (a particle on such a
+// side has no cell), in [low, high) along a periodic axis (the caller wraps the positions).
+bool inside(const Domain& d, double x, double y) {
+  const bool in_x = d.periodic_x() ? x >= d.x_min && x < d.x_max : x > d.x_min && x < d.x_max;
+  const bool in_y = d.periodic_y() ? y >= d.y_min && y < d.y_max : y > d.y_min && y < d.y_max;
+  return in_x && in_y;
+}
+
 void check_inside(const Particles& p, const Domain& d) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!(d.contains(p.x[i], p.y[i])))
+    if (!inside(d, p.x[i], p.y[i]))
       throw PhysicsError(fmt::format(
           "{} {} (material index {}) at ({:.6g}, {:.6g}) m, moving at ({:.6g}, {:.6g}) m/s, "
           "is outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m (or on a wall): it "
@@ -125,7 +174,7 @@ class Builder {
   void clear_vertices();
   int vertex_of(int triangle);
   void make_faces();
-  bool cells_inside_box() const;
+  bool cells_inside_box(double band) const;
 
   // The problem being meshed, bound for one build.
   const Particles* particles_ = nullptr;
@@ -172,7 +221,7 @@ bool Builder::attempt(double band) {
     }
     throw PhysicsError("the Voronoi mesh built from the particles is invalid" + where);
   }
-  return cells_inside_box();
+  return cells_inside_box(band);
 }
 
 bool Builder::triangulate() {
@@ -244,8 +293,11 @@ int Builder::vertex_of(int triangle) {
   vertex_of_triangle_[root] = id;
   const double snap = kWallSnapFraction * spacing_;
   double x = centre_x_[root], y = centre_y_[root];
-  const bool on_x = std::abs(x - domain_->x_min) < snap || std::abs(x - domain_->x_max) < snap;
-  const bool on_y = std::abs(y - domain_->y_min) < snap || std::abs(y - domain_->y_max) < snap;
+  // A periodic seam is no side: its vertices move freely.
+  const bool on_x = !domain_->periodic_x() &&
+                    (std::abs(x - domain_->x_min) < snap || std::abs(x - domain_->x_max) < snap);
+  const bool on_y = !domain_->periodic_y() &&
+                    (std::abs(y - domain_->y_min) < snap || std::abs(y - domain_->y_max) < snap);
   if (on_x) x = std::abs(x - domain_->x_min) < snap ? domain_->x_min : domain_->x_max;
   if (on_y) y = std::abs(y - domain_->y_min) < snap ? domain_->y_min : domain_->y_max;
   mesh_->vertex_x.push_back(x);
@@ -303,12 +355,23 @@ void Builder::make_faces() {
   }
 }
 
-bool Builder::cells_inside_box() const {
+// Along a wall or outflow axis every real cell must close inside the box (then it is exactly
+// the cell clipped to the box). Along a periodic axis cells cross the seam: each vertex's
+// circumcircle must lie inside the band the ghosts cover, so no missing image could be
+// nearer to it than its own triangle's points.
+bool Builder::cells_inside_box(double band) const {
   const double tol = kWallSnapFraction * spacing_;
   for (std::size_t v = 0; v < mesh_->n_vertices(); ++v) {
-    if (mesh_->vertex_x[v] < domain_->x_min - tol || mesh_->vertex_x[v] > domain_->x_max + tol ||
-        mesh_->vertex_y[v] < domain_->y_min - tol || mesh_->vertex_y[v] > domain_->y_max + tol)
-      return false;
+    const double x = mesh_->vertex_x[v], y = mesh_->vertex_y[v];
+    const int p = mesh_->vertex_point[3 * v];
+    const double radius = std::hypot(x - points_->x[p], y - points_->y[p]);
+    const bool x_ok = domain_->periodic_x()
+                          ? x - radius > domain_->x_min - band && x + radius < domain_->x_max + band
+                          : x >= domain_->x_min - tol && x <= domain_->x_max + tol;
+    const bool y_ok = domain_->periodic_y()
+                          ? y - radius > domain_->y_min - band && y + radius < domain_->y_max + band
+                          : y >= domain_->y_min - tol && y <= domain_->y_max + tol;
+    if (!x_ok || !y_ok) return false;
   }
   return true;
 }

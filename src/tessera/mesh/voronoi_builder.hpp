@@ -1,6 +1,6 @@
 #pragma once
-// Builds the Voronoi mesh of the particles inside the walled box (paper section 3.1;
-// docs/method.md, "Walls" and "Degenerate lattices"). The only translation unit that sees CGAL.
+// Builds the Voronoi mesh of the particles inside the box (paper section 3.1; docs/method.md,
+// "Boundaries" and "Degenerate lattices"). The only translation unit that sees CGAL.
 #include <memory>
 
 #include "tessera/core/domain.hpp"
@@ -10,12 +10,14 @@
 
 namespace tessera {
 
-// Rebuilds `mesh` from the particle positions: mirror ghosts across the four walls (a band
-// wide enough that every real cell is closed inside the box), the Delaunay triangulation with
+// Rebuilds `mesh` from the particle positions: the ghost map (mirror images across walls and
+// outflows, translations across periodic pairs, in a band wide enough that every real cell is
+// closed), the Delaunay triangulation with
 // exact predicates, its dual Voronoi cells, faces and vertices. Faces shorter than a tiny
 // fraction of the particle spacing (co-circular lattices) are dropped and their two vertices
 // merged, so a square lattice gives square cells. Reuses mesh's storage (no allocation once
-// the arrays have grown to size). Throws PhysicsError when a particle has left the box.
+// the arrays have grown to size). Throws PhysicsError when a particle has left the box (along
+// a periodic axis the caller wraps the positions into [low, high) first: Domain::wrap).
 // Also fills the positions of all points, particles then ghosts.
 void build_voronoi_mesh(const Particles& particles, const Domain& domain, Mesh& mesh,
                         PointPositions& points);

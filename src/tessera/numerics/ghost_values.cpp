@@ -14,9 +14,9 @@ void extend_to_ghosts_in_place(const Mesh& mesh, MirrorParity parity, std::vecto
   field.resize(mesh.n_points());
   for (std::size_t g = 0; g < mesh.n_ghosts(); ++g) {
     const double value = field[mesh.ghost_source[g]];
-    const bool flips = (parity == MirrorParity::odd_in_x && mesh.ghost_flip_x[g]) ||
-                       (parity == MirrorParity::odd_in_y && mesh.ghost_flip_y[g]) ||
-                       (parity == MirrorParity::odd_in_each && (mesh.ghost_flip_x[g] != mesh.ghost_flip_y[g]));
+    const bool flips = (parity == MirrorParity::odd_in_x && mesh.ghost_flip_u[g]) ||
+                       (parity == MirrorParity::odd_in_y && mesh.ghost_flip_v[g]) ||
+                       (parity == MirrorParity::odd_in_each && (mesh.ghost_flip_u[g] != mesh.ghost_flip_v[g]));
     field[n + g] = flips ? -value : value;
   }
 }

@@ -1,6 +1,8 @@
 #pragma once
-// Cell-centred values extended to the mirror ghosts (docs/method.md, "Walls"): scalars are copied
-// from the source particle; a velocity component normal to the mirror changes sign.
+// Cell-centred values extended to the ghosts through the mesh's ghost map (docs/method.md,
+// "Boundaries"): scalars are copied from the source particle; across a wall the velocity
+// component normal to it changes sign (R u, and R s R for the deviatoric stress); outflow and
+// periodic images carry the source's values unchanged.
 #include <vector>
 
 #include "tessera/mesh/mesh.hpp"

@@ -102,7 +102,7 @@ void RunOutputs::write_history(const Simulation& sim) {
   row_.time = sim.time();
   row_.dt = sim.last_dt();
   row_.totals = compute_totals(sim.particles());
-  columns_.fill(row_, sim.particles(), sim.plastic_work(), volume_error);
+  columns_.fill(row_, sim.particles(), sim.plastic_work(), volume_error, sim.boundary_flow());
   history_->write(row_);
   probes_.write(sim.time(), sim.particles());
 }

@@ -86,9 +86,14 @@ RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long
   summary.time = sim.time();
   summary.particle_steps =
       (sim.step_count() - first_step) * static_cast<long>(sim.particles().size());
-  summary.relative_energy_error = (final.total_energy - progress.initial_total_energy) /
-                                  std::max(std::abs(progress.initial_total_energy), 1e-300);
-  summary.relative_mass_error = (final.mass - progress.initial_mass) / progress.initial_mass;
+  // What went through the sides (outflows, inflows, pistons) is part of the balance.
+  const BoundaryFlow& flow = sim.boundary_flow();
+  summary.outflow_removed = sim.outflow_removed();
+  summary.relative_energy_error =
+      (final.total_energy + flow.total_energy() - progress.initial_total_energy) /
+      std::max(std::abs(progress.initial_total_energy), 1e-300);
+  summary.relative_mass_error =
+      (final.mass + flow.total_mass() - progress.initial_mass) / progress.initial_mass;
   summary.largest_surface_volume_error = progress.largest_surface_volume_error;
   return summary;
 }
@@ -98,7 +103,7 @@ RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long
 RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
                        std::ostream& progress_stream, const RunOptions& options) {
   const auto started = Clock::now();
-  HistoryColumns columns(problem.materials, problem.particles, problem.run.inflow);
+  HistoryColumns columns(problem.materials, problem.particles, problem.run.inflow, problem.domain);
   create_output_directory(output_directory);
 
   std::optional<Checkpoint> restart;

@@ -23,8 +23,10 @@ struct RunSummary {
   double time = 0.0;
   long particle_steps = 0;     // particles x steps taken by this invocation
   double wall_seconds = 0.0;   // of this invocation
-  double relative_energy_error = 0.0;  // (E - E0) / |E0|, E0 at t = 0
-  double relative_mass_error = 0.0;
+  // (E + E_out - E0) / |E0|, E0 at t = 0, E_out what has gone through the sides
+  double relative_energy_error = 0.0;
+  double relative_mass_error = 0.0;  // likewise
+  long outflow_removed = 0;          // particles that left through outflow sides
   double largest_surface_volume_error = 0.0;  // over the history rows of the whole run
   long void_removed = 0, void_added = 0;       // void particles, since t = 0
   int stop_signal = 0;  // SIGINT or SIGTERM when the run was asked to stop early, else 0

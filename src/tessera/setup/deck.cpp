@@ -26,7 +26,7 @@ namespace {
 constexpr std::array<std::string_view, 2> kInterfaces = {"welded", "frictionless"};
 constexpr std::array<std::string_view, 2> kReconstructions = {"muscl", "first_order"};
 constexpr std::array<std::string_view, 2> kVoidMotions = {"kinematic", "paper"};
-constexpr std::array<std::string_view, 1> kWalls = {"reflective"};
+constexpr std::array<std::string_view, 3> kBoundaryKinds = {"wall", "outflow", "periodic"};
 // The default run.dt_min as a fraction of run.end_time: a run that would need 10^12 steps has
 // stalled.
 constexpr double kDefaultDtMinFraction = 1e-12;
@@ -73,12 +73,38 @@ RunControl read_run(TableReader run) {
   return control;
 }
 
+// [domain.boundaries]: what each side is (docs/method.md, "Boundaries"); walls by default.
+void read_boundaries(TableReader table, Domain& domain) {
+  for (const Side side : kSides) {
+    const std::string kind = table.get_string_choice(side_name(side), "wall", kBoundaryKinds);
+    domain.boundary[static_cast<int>(side)] = kind == "outflow"    ? BoundaryKind::outflow
+                                              : kind == "periodic" ? BoundaryKind::periodic
+                                                                   : BoundaryKind::wall;
+  }
+  for (const auto& [low, high] : {std::pair{Side::x_min, Side::x_max}, std::pair{Side::y_min, Side::y_max}}) {
+    if ((domain.kind(low) == BoundaryKind::periodic) == (domain.kind(high) == BoundaryKind::periodic))
+      continue;
+    const Side periodic = domain.kind(low) == BoundaryKind::periodic ? low : high;
+    const Side other = periodic == low ? high : low;
+    table.fail(side_name(periodic),
+               fmt::format("a periodic boundary joins both sides of an axis: make {} \"periodic\" "
+                           "too, or {} a \"wall\" or an \"outflow\"",
+                           side_name(other), side_name(periodic)));
+  }
+  table.reject_unknown_keys();
+}
+
 Domain read_domain(TableReader domain) {
   const Vec2 x = domain.require_interval("x_min", "x_max");
   const Vec2 y = domain.require_interval("y_min", "y_max");
-  domain.get_string_choice("walls", "reflective", kWalls);
+  if (domain.has("walls"))
+    domain.fail("walls", "is replaced by the table [domain.boundaries], with keys x_min, x_max, "
+                         "y_min and y_max, each \"wall\" (the default), \"outflow\" or "
+                         "\"periodic\": remove the key");
+  Domain result{x[0], x[1], y[0], y[1]};
+  if (auto boundaries = domain.get_table("boundaries")) read_boundaries(*boundaries, result);
   domain.reject_unknown_keys();
-  return Domain{x[0], x[1], y[0], y[1]};
+  return result;
 }
 
 // [void]: control of the volumetric error at free surfaces, eq. (48).

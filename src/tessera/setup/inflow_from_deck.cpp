@@ -13,15 +13,15 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kWalls = {"x_min", "x_max", "y_min", "y_max"};
 
-Wall wall_of(const std::string& name) {
-  if (name == "x_min") return Wall::x_min;
-  if (name == "x_max") return Wall::x_max;
-  return name == "y_min" ? Wall::y_min : Wall::y_max;
+Side wall_of(const std::string& name) {
+  if (name == "x_min") return Side::x_min;
+  if (name == "x_max") return Side::x_max;
+  return name == "y_min" ? Side::y_min : Side::y_max;
 }
 
 // The segment lies on its wall: within the box's extent along it.
 void read_segment(TableReader& inflow, const Domain& domain, InflowSpec& spec) {
-  const bool x_wall = spec.wall == Wall::x_min || spec.wall == Wall::x_max;
+  const bool x_wall = spec.wall == Side::x_min || spec.wall == Side::x_max;
   const Vec2 segment = inflow.require_interval("from", "to");
   const double low = x_wall ? domain.y_min : domain.x_min;
   const double high = x_wall ? domain.y_max : domain.x_max;
@@ -41,6 +41,11 @@ int read_material(TableReader& inflow, const MaterialTable& materials) {
 InflowSpec read_inflow(TableReader& inflow, const MaterialTable& materials, const Domain& domain) {
   InflowSpec spec;
   spec.wall = wall_of(inflow.require_string_choice("wall", kWalls));
+  if (domain.kind(spec.wall) != BoundaryKind::wall)
+    inflow.fail("wall", fmt::format("an inflow enters through a wall, but [domain.boundaries] makes "
+                                    "{} {}: make that side a \"wall\" or move the inflow",
+                                    side_name(spec.wall),
+                                    domain.kind(spec.wall) == BoundaryKind::outflow ? "an outflow" : "periodic"));
   read_segment(inflow, domain, spec);
   spec.speed = inflow.require_number("speed", Range::greater_than(0));
   spec.spacing = inflow.require_number("spacing", Range::greater_than(0));

@@ -9,17 +9,19 @@ void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
   face_coupled.resize(n_faces);
   for (std::size_t f = 0; f < n_faces; ++f) {
     const int l = mesh.face_left[f];
-    const int r = mesh.face_right[f];
+    const int r = mesh.particle_of(mesh.face_right[f]);
     FaceKind kind = FaceKind::interior;
-    if (!mesh.is_wall_face(f)) {
-      if (particles.is_void[l] != particles.is_void[r])
-        kind = FaceKind::free_surface;
-      else if (frictionless_interfaces && !particles.is_void[l] &&
-               particles.material[l] != particles.material[r])
-        kind = FaceKind::slip_interface;
+    if (mesh.is_boundary_face(f)) {
+      kind = mesh.ghost_face_kind(f) == BoundaryKind::wall ? FaceKind::wall : FaceKind::outflow;
+    } else if (particles.is_void[l] != particles.is_void[r]) {
+      kind = FaceKind::free_surface;
+    } else if (frictionless_interfaces && !particles.is_void[l] &&
+               particles.material[l] != particles.material[r]) {
+      kind = FaceKind::slip_interface;
     }
     face_kind[f] = kind;
-    face_coupled[f] = kind == FaceKind::interior;
+    // Gradients reach across welded faces and into the images beyond a wall or an outflow.
+    face_coupled[f] = kind == FaceKind::interior || kind == FaceKind::wall || kind == FaceKind::outflow;
   }
   stencil.build(mesh, points, face_coupled);
   gradient.prepare(mesh, points, stencil);

@@ -13,11 +13,14 @@
 
 namespace tessera {
 
-// What a face is, for the operators.
+// What a face is, for the operators. A periodic seam face is classified by the two cells it
+// joins, like any face between two cells.
 enum class FaceKind : std::uint8_t {
-  interior,        // two cells of material, or two void cells, welded together (or a wall)
+  interior,        // two cells of material, or two void cells, welded together
   free_surface,    // material against void (section 3.5)
   slip_interface,  // two different materials with frictionless interfaces (section 4.3)
+  wall,            // a reflective wall, or an inflow aperture's piston (section 4.4)
+  outflow,         // a transmissive side: the cell's own state lies beyond it
 };
 
 struct CellCoupling {

@@ -91,7 +91,8 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
                                        const std::vector<double>& face_velocity,
                                        const std::vector<std::uint8_t>& face_parted,
                                        Particles& particles) {
-  // The predicted stress at the ghosts is its mirror image: s_xy changes sign once per mirror.
+  // The predicted stress at the ghosts: R s R beyond a wall (s_xy changes sign once per
+  // mirror), the source's own stress beyond an outflow or a periodic seam.
   std::vector<double>* components[3] = {&predicted_xx_, &predicted_yy_, &predicted_xy_};
   const MirrorParity parity[3] = {MirrorParity::even, MirrorParity::even, MirrorParity::odd_in_each};
   std::vector<double>* gx[3] = {&predicted_xx_gx_, &predicted_yy_gx_, &predicted_xy_gx_};
@@ -116,16 +117,22 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
     const double nx = mesh.face_normal_x[f], ny = mesh.face_normal_y[f];
     const double mx = mesh.face_mid_x[f], my = mesh.face_mid_y[f];
     // Edge-interpolated stress of the cell at point c, eqs (37)-(38).
+    // (Point c may be a cell's image across a periodic seam: its values, its particle's gradients.)
     auto edge_stress = [&](int c, double out[3]) {
+      const int s = mesh.particle_of(c);
       const double dx = mx - points.x[c], dy = my - points.y[c];
-      for (int k = 0; k < 3; ++k) out[k] = (*components[k])[c] + (*gx[k])[c] * dx + (*gy[k])[c] * dy;
+      for (int k = 0; k < 3; ++k) out[k] = (*components[k])[c] + (*gx[k])[s] * dx + (*gy[k])[s] * dy;
     };
     const int l = mesh.face_left[f], r = mesh.face_right[f];
     double left[3], right[3];
     edge_stress(l, left);
     double u_tangential;
     const double tx = -ny, ty = nx;  // t: n turned 90 degrees counter-clockwise
-    if (mesh.is_wall_face(f)) {
+    if (kind == FaceKind::outflow) {
+      // Transmissive: the cell's own stress lies beyond the side (as the hydro step's state).
+      for (int k = 0; k < 3; ++k) right[k] = left[k];
+      u_tangential = particles.u[l] * tx + particles.v[l] * ty;
+    } else if (kind == FaceKind::wall) {
       // The ghost side is the mirror image of the left side: R s R with R = I - 2 n n^T.
       const double a = 1.0 - 2.0 * nx * nx, b = -2.0 * nx * ny, d = 1.0 - 2.0 * ny * ny;
       right[0] = a * a * left[0] + 2.0 * a * b * left[2] + b * b * left[1];
@@ -136,7 +143,8 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
       edge_stress(r, right);
       // Linear interpolation of the particle velocities to where the segment between them
       // crosses the face (its midpoint, on a Voronoi mesh).
-      u_tangential = 0.5 * ((particles.u[l] + particles.u[r]) * tx + (particles.v[l] + particles.v[r]) * ty);
+      const int rp = mesh.particle_of(r);
+      u_tangential = 0.5 * ((particles.u[l] + particles.u[rp]) * tx + (particles.v[l] + particles.v[rp]) * ty);
     }
     const double s_xx = 0.5 * (left[0] + right[0]);  // eq. (36)
     const double s_yy = 0.5 * (left[1] + right[1]);

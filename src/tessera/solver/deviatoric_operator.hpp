@@ -34,6 +34,12 @@ class DeviatoricOperator {
              const std::vector<double>& face_velocity,
              const std::vector<std::uint8_t>& face_parted, Particles& particles);
 
+  // The traction tau_k on each face's left cell and its power tau_k . w_k, from the last
+  // apply() (zero on free surfaces and parted faces).
+  const std::vector<double>& face_traction_x() const { return face_traction_x_; }
+  const std::vector<double>& face_traction_y() const { return face_traction_y_; }
+  const std::vector<double>& face_power() const { return face_power_; }
+
   // Plastic work done in the last apply(), summed over particles [J per metre of depth].
   double plastic_work() const { return plastic_work_; }
 

@@ -113,16 +113,19 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
     a->resize(n_faces);
   face_parted_.resize(n_faces);
   const RiemannSolver& riemann = *riemann_;
-  // The state of cell c extrapolated to the midpoint of face f.
+  // The state of point c (a cell, or the image of a cell across a periodic seam) extrapolated
+  // to the midpoint of face f: its values at c, its particle's gradients (a translation leaves
+  // them as they are).
   auto side = [&](long f, int c) {
+    const int s = mesh.particle_of(c);
     const double dx = mesh.face_mid_x[f] - points.x[c], dy = mesh.face_mid_y[f] - points.y[c];
-    const double u = velocity_x_[c] + velocity_x_gx_[c] * dx + velocity_x_gy_[c] * dy;
-    const double v = velocity_y_[c] + velocity_y_gx_[c] * dx + velocity_y_gy_[c] * dy;
-    const Material& material = materials[particles.material[c]];
-    return RiemannSide{density_[c] + density_gx_[c] * dx + density_gy_[c] * dy,
-                       pressure_[c] + pressure_gx_[c] * dx + pressure_gy_[c] * dy,
+    const double u = velocity_x_[c] + velocity_x_gx_[s] * dx + velocity_x_gy_[s] * dy;
+    const double v = velocity_y_[c] + velocity_y_gx_[s] * dx + velocity_y_gy_[s] * dy;
+    const Material& material = materials[particles.material[s]];
+    return RiemannSide{density_[c] + density_gx_[s] * dx + density_gy_[s] * dy,
+                       pressure_[c] + pressure_gx_[s] * dx + pressure_gy_[s] * dy,
                        u * mesh.face_normal_x[f] + v * mesh.face_normal_y[f],
-                       particles.sound_speed[c], material.hugoniot_slope};
+                       particles.sound_speed[s], material.hugoniot_slope};
   };
   auto centre = [&](long f, int c) {
     return RiemannSide{density_[c], pressure_[c],
@@ -132,7 +135,7 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
   auto clip = [&](RiemannSide& face, const RiemannSide& own, const RiemannSide& other, int c) {
     face.density = clip_to_own_half(face.density, own.density, other.density);
     face.pressure = clip_to_own_half(face.pressure, own.pressure, other.pressure);
-    if (particles.is_void[c])
+    if (particles.is_void[mesh.particle_of(c)])
       face.normal_velocity =
           clip_to_own_half(face.normal_velocity, own.normal_velocity, other.normal_velocity);
   };
@@ -154,8 +157,10 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
 #pragma omp parallel for schedule(static)
   for (long f = 0; f < n_faces; ++f) {
     const int l = mesh.face_left[f];
-    const bool wall = mesh.is_wall_face(f);
-    if (!void_has_hydro && particles.is_void[l] && (wall || particles.is_void[mesh.face_right[f]])) {
+    const FaceKind kind = coupling.face_kind[f];
+    const bool boundary = kind == FaceKind::wall || kind == FaceKind::outflow;
+    if (!void_has_hydro && particles.is_void[l] &&
+        (boundary || particles.is_void[mesh.particle_of(mesh.face_right[f])])) {
       face_velocity_[f] = face_velocity_right_[f] = 0.0;
       face_pressure_[f] = face_pressure_right_[f] = 0.0;
       face_parted_[f] = 1;
@@ -164,7 +169,17 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
     RiemannSide left = side(f, l);
     const RiemannSide left_centre = centre(f, l);
     const double left_tension_limit = materials[particles.material[l]].eos->min_pressure();
-    if (wall) {
+    if (kind == FaceKind::outflow) {
+      // Transmissive: beyond the side lies the cell's own state, at first order (the clip to
+      // the own half of a state against itself), so u* = u_n and p* = p (docs/method.md,
+      // "Boundaries").
+      clip(left, left_centre, left_centre, l);
+      face_velocity_[f] = face_velocity_right_[f] = left.normal_velocity;
+      face_pressure_[f] = face_pressure_right_[f] = std::max(left_tension_limit, left.pressure);
+      face_parted_[f] = 0;
+      continue;
+    }
+    if (kind == FaceKind::wall) {
       // The mirror image seen from a wall moving at w along n: u_n -> 2 w - u_n, so u* = w.
       // w = 0 on a reflective wall; an inflow aperture is a piston (section 4.4).
       const double wall_velocity = wall_face_velocity(inflow_, mesh, f);
@@ -179,11 +194,11 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
       face_parted_[f] = 0;
       continue;
     }
-    const int r = mesh.face_right[f];
+    const int r = mesh.face_right[f];  // a cell, or a cell's image across a periodic seam
+    const int r_particle = mesh.particle_of(r);
     RiemannSide right = side(f, r);
     const RiemannSide right_centre = centre(f, r);
-    const double right_tension_limit = materials[particles.material[r]].eos->min_pressure();
-    const FaceKind kind = coupling.face_kind[f];
+    const double right_tension_limit = materials[particles.material[r_particle]].eos->min_pressure();
     if (kind != FaceKind::free_surface) {
       clip(left, left_centre, right_centre, l);
       clip(right, right_centre, left_centre, r);
@@ -219,7 +234,7 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
       face_pressure_[f] = face_pressure_right_[f] = 0.0;
     } else if (void_on_left) {
       const RiemannSolution star =
-          riemann.solve(left, piston_state(left, right, r, +1.0));
+          riemann.solve(left, piston_state(left, right, r_particle, +1.0));
       face_velocity_[f] = star.velocity;
       face_pressure_[f] = std::max(left_tension_limit, star.pressure);
       face_velocity_right_[f] = material_velocity;

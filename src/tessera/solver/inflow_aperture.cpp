@@ -15,18 +15,18 @@ struct WallFrame {
   bool along_is_y;          // the segment is measured along y (an x wall)
 };
 
-WallFrame frame_of(Wall wall, const Domain& d) {
+WallFrame frame_of(Side wall, const Domain& d) {
   switch (wall) {
-    case Wall::x_min: return {d.x_min, 1.0, 0.0, true};
-    case Wall::x_max: return {d.x_max, -1.0, 0.0, true};
-    case Wall::y_min: return {d.y_min, 0.0, 1.0, false};
-    case Wall::y_max: return {d.y_max, 0.0, -1.0, false};
+    case Side::x_min: return {d.x_min, 1.0, 0.0, true};
+    case Side::x_max: return {d.x_max, -1.0, 0.0, true};
+    case Side::y_min: return {d.y_min, 0.0, 1.0, false};
+    case Side::y_max: return {d.y_max, 0.0, -1.0, false};
   }
   return {};
 }
 
-double box_depth(Wall wall, const Domain& d) {
-  return wall == Wall::x_min || wall == Wall::x_max ? d.width() : d.height();
+double box_depth(Side wall, const Domain& d) {
+  return wall == Side::x_min || wall == Side::x_max ? d.width() : d.height();
 }
 
 // Distance in from the wall of the nearest particle on the segment; the box depth if none.
@@ -52,9 +52,11 @@ std::size_t layer_count(const InflowSpec& spec) {
 InflowAperture::InflowAperture(std::vector<InflowSpec> specs, const Domain& domain)
     : specs_(std::move(specs)), domain_(domain) {}
 
-std::size_t InflowAperture::add_layers(Particles& particles, const MaterialTable& materials) const {
+std::size_t InflowAperture::add_layers(Particles& particles, const MaterialTable& materials,
+                                       BoundaryFlow* flow) const {
   const std::size_t before = particles.size();
   for (const InflowSpec& spec : specs_) {
+    const std::size_t first = particles.size();
     const WallFrame wall = frame_of(spec.wall, domain_);
     const std::size_t n = layer_count(spec);
     const double pitch = (spec.to - spec.from) / static_cast<double>(n);
@@ -72,6 +74,8 @@ std::size_t InflowAperture::add_layers(Particles& particles, const MaterialTable
                       spec.is_void);
       }
     }
+    if (flow)
+      for (std::size_t i = first; i < particles.size(); ++i) flow->add_particle(particles, i, spec.wall, -1.0);
   }
   for (std::size_t i = before; i < particles.size(); ++i) {
     const EquationOfState& eos = *materials[particles.material[i]].eos;
@@ -85,11 +89,9 @@ std::size_t InflowAperture::add_layers(Particles& particles, const MaterialTable
 double wall_face_velocity(const std::vector<InflowSpec>& specs, const Mesh& mesh, std::size_t f) {
   if (specs.empty()) return 0.0;
   const std::size_t g = static_cast<std::size_t>(mesh.face_right[f]) - mesh.n_cells;
-  const bool x_wall = mesh.ghost_flip_x[g] != 0, y_wall = mesh.ghost_flip_y[g] != 0;
-  if (x_wall == y_wall) return 0.0;  // a corner image: never on a segment
-  // The normal points out of the cell, into the wall.
-  const Wall wall = x_wall ? (mesh.face_normal_x[f] < 0.0 ? Wall::x_min : Wall::x_max)
-                           : (mesh.face_normal_y[f] < 0.0 ? Wall::y_min : Wall::y_max);
+  if (mesh.ghost_mirror_x[g] == mesh.ghost_mirror_y[g]) return 0.0;  // a corner image: never on a segment
+  const Side wall = mesh.ghost_face_side(f);
+  const bool x_wall = wall == Side::x_min || wall == Side::x_max;
   const double along = x_wall ? mesh.face_mid_y[f] : mesh.face_mid_x[f];
   for (const InflowSpec& spec : specs)
     if (spec.wall == wall && along >= spec.from && along <= spec.to) return -spec.speed;

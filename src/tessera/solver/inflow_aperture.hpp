@@ -22,6 +22,7 @@
 #include "tessera/core/particles.hpp"
 #include "tessera/material/material.hpp"
 #include "tessera/mesh/mesh.hpp"
+#include "tessera/solver/boundary_flow.hpp"
 #include "tessera/solver/inflow_spec.hpp"
 
 namespace tessera {
@@ -31,8 +32,10 @@ class InflowAperture {
   InflowAperture(std::vector<InflowSpec> specs, const Domain& domain);
 
   // Appends the layers due (pressure and sound speed from the EOS); returns how many
-  // particles were added. The caller must rebuild the mesh when any were.
-  std::size_t add_layers(Particles& particles, const MaterialTable& materials) const;
+  // particles were added. The caller must rebuild the mesh when any were. With a flow, what
+  // they bring in is counted against their wall (the layers of t = 0 are initial state).
+  std::size_t add_layers(Particles& particles, const MaterialTable& materials,
+                         BoundaryFlow* flow = nullptr) const;
 
  private:
   std::vector<InflowSpec> specs_;

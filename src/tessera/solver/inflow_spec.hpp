@@ -4,12 +4,12 @@
 // paper admits void particles at the impact velocity "to maintain the integrity of the
 // computational mesh"; any material may enter.
 
+#include "tessera/core/domain.hpp"
+
 namespace tessera {
 
-enum class Wall { x_min, x_max, y_min, y_max };
-
 struct InflowSpec {
-  Wall wall = Wall::x_min;
+  Side wall = Side::x_min;      // a wall side of the box
   double from = 0.0, to = 0.0;   // [m] the segment, as the coordinate along the wall
   double speed = 0.0;            // [m/s] inward, normal to the wall
   double spacing = 0.0;          // [m] between layers (normal to the wall)

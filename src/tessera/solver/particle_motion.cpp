@@ -22,8 +22,10 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
       const int f = mesh.cell_faces[k];
       if (!mesh.is_wall_face(f)) continue;
       const std::size_t g = static_cast<std::size_t>(mesh.face_right[f]) - mesh.n_cells;
-      x_wall = x_wall || (mesh.ghost_flip_x[g] && !mesh.ghost_flip_y[g]);
-      y_wall = y_wall || (mesh.ghost_flip_y[g] && !mesh.ghost_flip_x[g]);
+      if (mesh.is_corner_image(g)) continue;
+      const Side side = mesh.ghost_face_side(f);
+      x_wall = x_wall || side == Side::x_min || side == Side::x_max;
+      y_wall = y_wall || side == Side::y_min || side == Side::y_max;
     }
     if (!x_wall && !y_wall) continue;
     // The centroid of the polygon, from triangles about the particle.

@@ -36,7 +36,8 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
       run_(run),
       hydro_(make_riemann_solver(run.riemann_solver), run.reconstruction, run.void_control,
              run.inflow),
-      inflow_(run.inflow, domain) {
+      inflow_(run.inflow, domain),
+      outflow_(domain) {
   for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
   has_void_ = has_void(particles_, run.inflow);
   inflow_.add_layers(particles_, materials_);
@@ -58,6 +59,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       hydro_(make_riemann_solver(run.riemann_solver), run.reconstruction, run.void_control,
              run.inflow),
       inflow_(run.inflow, domain),
+      outflow_(domain),
       plastic_work_(state.plastic_work),
       time_(state.time),
       last_dt_(state.last_dt),
@@ -65,21 +67,32 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       rebuilds_(state.rebuilds),
       steps_since_rebuild_(state.steps_since_rebuild),
       void_removed_(state.void_removed),
-      void_added_(state.void_added) {
+      void_added_(state.void_added),
+      outflow_removed_(state.outflow_removed),
+      boundary_flow_(state.boundary_flow) {
   for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
   has_void_ = has_void(particles_, run.inflow);
 }
 
 SimulationState Simulation::state() const {
-  return SimulationState{particles_, mesh_,    points_,   time_,
-                         last_dt_,   plastic_work_, steps_, rebuilds_,
-                         steps_since_rebuild_, void_removed_, void_added_};
+  return SimulationState{particles_,  mesh_,           points_,        time_,
+                         last_dt_,    plastic_work_,   steps_,         rebuilds_,
+                         steps_since_rebuild_, void_removed_, void_added_, outflow_removed_,
+                         boundary_flow_};
 }
 
 void Simulation::rebuild_mesh() {
-  mesh_builder_.build(particles_, domain_, mesh_, points_);
+  build_mesh();
   ++rebuilds_;
   steps_since_rebuild_ = 0;
+}
+
+// Particles that crossed a periodic seam come back through the other side, then the mesh is
+// made (docs/method.md, "Boundaries").
+void Simulation::build_mesh() {
+  if (domain_.periodic_x() || domain_.periodic_y())
+    for (std::size_t i = 0; i < particles_.size(); ++i) domain_.wrap(particles_.x[i], particles_.y[i]);
+  mesh_builder_.build(particles_, domain_, mesh_, points_);
 }
 
 // The fastest wave of each particle: the longitudinal elastic wave, c_L^2 = c^2 + 4 G / (3 rho)
@@ -128,8 +141,8 @@ std::string Simulation::describe_step_limit() const {
   int neighbours = 0;
   for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
     const int f = mesh_.cell_faces[k];
-    if (mesh_.is_wall_face(f)) continue;
-    neighbour_area += mesh_.cell_area[mesh_.neighbour(f, static_cast<int>(i))];
+    if (mesh_.is_boundary_face(f)) continue;
+    neighbour_area += mesh_.cell_area[mesh_.neighbour_particle(f, static_cast<int>(i))];
     ++neighbours;
   }
   const double ratio = neighbours > 0 ? mesh_.cell_area[i] * neighbours / neighbour_area : 1.0;
@@ -165,11 +178,15 @@ double Simulation::step(double max_dt) {
   try {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces);
     hydro_.apply(dt, mesh_, points_, coupling_, materials_, particles_);
+    boundary_flow_.add_pressure_fluxes(dt, mesh_, particles_, hydro_.face_pressure(),
+                                       hydro_.face_velocity());
     generator_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
                        old_u_, old_v_, face_u_, face_v_);
     if (any_strength_) {
       deviatoric_.apply(dt, mesh_, points_, coupling_, materials_, hydro_.face_velocity(),
                         hydro_.face_parted(), particles_);
+      boundary_flow_.add_traction_fluxes(dt, mesh_, particles_, deviatoric_.face_traction_x(),
+                                         deviatoric_.face_traction_y(), deviatoric_.face_power());
       plastic_work_ += deviatoric_.plastic_work();
     }
   } catch (const PhysicsError& e) {
@@ -184,10 +201,18 @@ double Simulation::step(double max_dt) {
   ++steps_;
   check_state();
   // The mesh of the next level: convect the vertices, or rebuild (always after new inflow
-  // layers, section 4.4).
-  const bool inflow_added = inflow_.add_layers(particles_, materials_) > 0;
+  // layers, section 4.4, and after particles left through an outflow).
+  const std::size_t left = outflow_.remove_particles_at_sides(mesh_, particles_, boundary_flow_);
+  if (particles_.size() == 0)
+    throw PhysicsError(fmt::format(
+        "step {}, t = {:.6g} s: every particle has left through the outflow sides; nothing is "
+        "left to simulate (lower run.end_time)",
+        steps_, time_));
+  outflow_removed_ += static_cast<long>(left);
+  const bool outflow_removed = left > 0;
+  const bool inflow_added = inflow_.add_layers(particles_, materials_, &boundary_flow_) > 0;
   ++steps_since_rebuild_;
-  bool rebuild = inflow_added || steps_since_rebuild_ >= run_.mesh_rebuild_every;
+  bool rebuild = outflow_removed || inflow_added || steps_since_rebuild_ >= run_.mesh_rebuild_every;
   if (!rebuild) {
     update_point_positions(particles_, mesh_, points_);
     // Kinematic void cells carry no fluxes: their faces with each other may invert between
@@ -208,7 +233,7 @@ double Simulation::step(double max_dt) {
             void_population_.adjust(mesh_, points_, run_.void_control, particles_);
         void_removed_ += change.removed;
         void_added_ += change.added;
-        if (change.any()) mesh_builder_.build(particles_, domain_, mesh_, points_);
+        if (change.any()) build_mesh();
       }
     } catch (const PhysicsError& e) {
       throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_, time_, e.what()));
@@ -239,10 +264,10 @@ void Simulation::move_particles(double dt) {
         dx *= limit / distance;
         dy *= limit / distance;
       }
-      // Toward a wall it covers at most half its distance from it, so it never crosses.
+      // Toward a side it covers at most half its distance from it, so it never crosses.
       for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
         const int f = mesh_.cell_faces[k];
-        if (!mesh_.is_wall_face(f)) continue;
+        if (!mesh_.is_boundary_face(f)) continue;
         const double nx = mesh_.face_normal_x[f], ny = mesh_.face_normal_y[f];  // outward
         const int g = mesh_.face_right[f];
         const double gap = 0.5 * ((points_.x[g] - points_.x[i]) * nx + (points_.y[g] - points_.y[i]) * ny);

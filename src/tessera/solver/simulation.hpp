@@ -18,10 +18,12 @@
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
+#include "tessera/solver/boundary_flow.hpp"
 #include "tessera/solver/cell_coupling.hpp"
 #include "tessera/solver/deviatoric_operator.hpp"
 #include "tessera/solver/hydro_operator.hpp"
 #include "tessera/solver/inflow_aperture.hpp"
+#include "tessera/solver/outflow_sides.hpp"
 #include "tessera/solver/run_control.hpp"
 #include "tessera/solver/simulation_state.hpp"
 #include "tessera/solver/void_motion.hpp"
@@ -63,6 +65,10 @@ class Simulation {
   // Void particles removed and added since the start (solver/void_population.hpp).
   long void_removed() const { return void_removed_; }
   long void_added() const { return void_added_; }
+  // Particles (void or not) that have left through outflow sides since the start.
+  long outflow_removed() const { return outflow_removed_; }
+  // What the materials have lost through each side since the start (solver/boundary_flow.hpp).
+  const BoundaryFlow& boundary_flow() const { return boundary_flow_; }
   const Particles& particles() const { return particles_; }
   const Mesh& mesh() const { return mesh_; }
   const PointPositions& points() const { return points_; }
@@ -72,6 +78,7 @@ class Simulation {
 
  private:
   void rebuild_mesh();
+  void build_mesh();
   void move_particles(double dt);
   void check_state() const;
   void update_signal_speed();
@@ -88,6 +95,7 @@ class Simulation {
   HydroOperator hydro_;
   DeviatoricOperator deviatoric_;
   InflowAperture inflow_;
+  OutflowSides outflow_;
   KinematicVoid kinematic_void_;
   VoidPopulation void_population_;
   bool any_strength_ = false;
@@ -105,6 +113,8 @@ class Simulation {
   long rebuilds_ = 0;
   int steps_since_rebuild_ = 0;
   long void_removed_ = 0, void_added_ = 0;
+  long outflow_removed_ = 0;
+  BoundaryFlow boundary_flow_;
 };
 
 }  // namespace tessera

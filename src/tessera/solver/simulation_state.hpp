@@ -6,6 +6,7 @@
 #include "tessera/core/particles.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
+#include "tessera/solver/boundary_flow.hpp"
 
 namespace tessera {
 
@@ -20,6 +21,8 @@ struct SimulationState {
   long rebuilds = 0;
   int steps_since_rebuild = 0;
   long void_removed = 0, void_added = 0;  // void particles, since the start
+  long outflow_removed = 0;                // particles that left through outflow sides
+  BoundaryFlow boundary_flow;              // what has left through each side
 };
 
 }  // namespace tessera

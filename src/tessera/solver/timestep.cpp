@@ -18,14 +18,15 @@ double cell_crossing_time(const Mesh& mesh, const Particles& particles,
   double velocity_jump = 0.0;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
-    const int nb = mesh.neighbour(f, static_cast<int>(c));
+    const int nb = mesh.neighbour_particle(f, static_cast<int>(c));
+    const bool boundary = mesh.is_boundary_face(f);
     perimeter += mesh.face_length[f];
-    if (!void_has_step && !kinematic_void && !mesh.is_wall_face(f) && particles.is_void[nb])
-      continue;
+    if (!void_has_step && !kinematic_void && !boundary && particles.is_void[nb]) continue;
     const double nx = mesh.face_normal_x[f], ny = mesh.face_normal_y[f];
     const double own = particles.u[c] * nx + particles.v[c] * ny;
-    // A wall neighbour is the mirror image: its normal velocity is -own.
-    const double other = mesh.is_wall_face(f) ? -own : particles.u[nb] * nx + particles.v[nb] * ny;
+    // A wall's image moves at -own along n, an outflow's at own.
+    const double other = boundary ? (mesh.is_wall_face(f) ? -own : own)
+                                  : particles.u[nb] * nx + particles.v[nb] * ny;
     velocity_jump = std::max(velocity_jump, std::abs(other - own));
   }
   // A material cell's own volume m / rho bounds its size too: where the mesh gives it more

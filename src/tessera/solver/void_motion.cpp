@@ -26,7 +26,7 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
     if (!particles.is_void[c])
       for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
         const int f = mesh.cell_faces[k];
-        if (!mesh.is_wall_face(f) && particles.is_void[mesh.neighbour(f, static_cast<int>(c))])
+        if (!mesh.is_boundary_face(f) && particles.is_void[mesh.neighbour_particle(f, static_cast<int>(c))])
           length += mesh.face_length[f];
       }
     void_face_length_[c] = length;
@@ -41,25 +41,26 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
     double void_weight = 0.0, void_u = 0.0, void_v = 0.0;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];
-      const int nb = mesh.neighbour(f, ci);
+      const int nb_point = mesh.neighbour(f, ci);
+      const int nb = mesh.particle_of(nb_point);
       const double length = mesh.face_length[f];
       // Unit normal from this cell toward the neighbour.
       const double sign = mesh.outward_sign(f, ci);
       const double nx = sign * mesh.face_normal_x[f], ny = sign * mesh.face_normal_y[f];
-      if (mesh.is_wall_face(f)) {
-        // The mirror image across a wall moving at w along n: normal velocity 2 w - u_n.
+      const double weight = length / std::hypot(points.x[nb_point] - points.x[c],
+                                                points.y[nb_point] - points.y[c]);
+      if (mesh.is_boundary_face(f)) {
+        // The mirror image across a wall moving at w along n has normal velocity 2 w - u_n;
+        // an outflow's image moves with the cell.
         const double w = wall_face_velocity(inflow, mesh, f);
         const double un = particles.u[c] * nx + particles.v[c] * ny;
-        const double weight = length / std::hypot(points.x[nb] - points.x[c],
-                                                  points.y[nb] - points.y[c]);
+        const double reversal = mesh.is_wall_face(f) ? 2.0 * (w - un) : 0.0;
         void_weight += weight;
-        void_u += weight * (particles.u[c] + 2.0 * (w - un) * nx);
-        void_v += weight * (particles.v[c] + 2.0 * (w - un) * ny);
+        void_u += weight * (particles.u[c] + reversal * nx);
+        void_v += weight * (particles.v[c] + reversal * ny);
         continue;
       }
       if (particles.is_void[nb]) {
-        const double weight = length / std::hypot(points.x[nb] - points.x[c],
-                                                  points.y[nb] - points.y[c]);
         void_weight += weight;
         void_u += weight * particles.u[nb];
         void_v += weight * particles.v[nb];

@@ -12,8 +12,8 @@ double reference_area(const Mesh& mesh, const Particles& particles, int c) {
   int material_neighbours = 0;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
-    if (mesh.is_wall_face(f)) continue;
-    const int nb = mesh.neighbour(f, c);
+    if (mesh.is_boundary_face(f)) continue;
+    const int nb = mesh.neighbour_particle(f, c);
     if (particles.is_void[nb]) continue;
     material_area += mesh.cell_area[nb];
     ++material_neighbours;
@@ -22,14 +22,14 @@ double reference_area(const Mesh& mesh, const Particles& particles, int c) {
 }
 
 // Whether void cell c is crushed: below fraction of its reference area, or its particle
-// pressed against a wall (closer to it than fraction of its cell's size).
+// pressed against a side of the box (closer to it than fraction of its cell's size).
 bool crushed(const Mesh& mesh, const PointPositions& points, double fraction, double reference,
              int c) {
   if (mesh.cell_area[c] < fraction * reference) return true;
   const double size = std::sqrt(mesh.cell_area[c]);
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
-    if (!mesh.is_wall_face(f)) continue;
+    if (!mesh.is_boundary_face(f)) continue;
     const int g = mesh.face_right[f];
     const double distance = 0.5 * std::hypot(points.x[g] - points.x[c], points.y[g] - points.y[c]);
     if (distance < fraction * size) return true;
@@ -51,8 +51,8 @@ bool closed_by_material(const Mesh& mesh, const Particles& particles, double ref
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
     perimeter += mesh.face_length[f];
-    if (mesh.is_wall_face(f)) continue;
-    const int nb = mesh.neighbour(f, c);
+    if (mesh.is_boundary_face(f)) continue;
+    const int nb = mesh.neighbour_particle(f, c);
     if (particles.is_void[nb]) continue;
     material_perimeter += mesh.face_length[f];
     shortfall += particles.volume(nb) - mesh.cell_area[nb];
@@ -67,8 +67,8 @@ bool closed_by_material(const Mesh& mesh, const Particles& particles, double ref
   double convergence = 0.0;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
-    if (mesh.is_wall_face(f)) continue;
-    const int nb = mesh.neighbour(f, c);
+    if (mesh.is_boundary_face(f)) continue;
+    const int nb = mesh.neighbour_particle(f, c);
     if (particles.is_void[nb]) continue;
     const double sign = mesh.outward_sign(f, c);
     convergence += mesh.face_length[f] * sign *
