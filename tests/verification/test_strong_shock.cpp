@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,8 @@ struct Channel {
   bool periodic;  // sides y_min, y_max a periodic pair (else walls)
   std::string name() const { return lattice + (periodic ? "_periodic" : "_walls"); }
 };
+
+void PrintTo(const Channel& channel, std::ostream* os) { *os << channel.name(); }
 
 class StrongShock : public ::testing::TestWithParam<Channel> {};
 

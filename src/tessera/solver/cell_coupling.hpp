@@ -1,7 +1,9 @@
 #pragma once
-// Which cells see each other in gradients and limiters, and the least-squares factorisation
-// over those neighbours, prepared once per step for every operator (section 3.5 criterion i:
-// void and materials of interest never see each other).
+// What each face is and which cells see each other in gradients and limiters, and the
+// least-squares factorisation over those neighbours: the one classification of the faces,
+// prepared once per step for every operator (section 3.5 criterion i: void and materials of
+// interest never see each other). The hydro step's rule for each kind is in
+// solver/hydro_face_rules.hpp, the strength flux's in DeviatoricOperator::strength_flux.
 #include <cstdint>
 #include <vector>
 

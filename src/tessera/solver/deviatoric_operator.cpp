@@ -1,5 +1,7 @@
 #include "tessera/solver/deviatoric_operator.hpp"
 
+#include <algorithm>
+
 #include "tessera/numerics/ghost_values.hpp"
 #include "tessera/strength/stress_rotation.hpp"
 #include "tessera/strength/yield_criterion.hpp"
@@ -26,6 +28,22 @@ StressIncrement elastic_increment(double dt, double mu, double u_x, double u_y, 
   return {2.0 * mu * (u_x - volumetric / 3.0) * dt + delta.xx,
           2.0 * mu * (v_y - volumetric / 3.0) * dt + delta.yy,
           mu * (u_y + v_x) * dt + delta.xy};
+}
+
+// The deviatoric stress beyond a wall: the mirror image R s R of the cell's stress s = (s_xx,
+// s_yy, s_xy), R = I - 2 n n^T.
+void mirrored_stress(double nx, double ny, const double s[3], double out[3]) {
+  const double a = 1.0 - 2.0 * nx * nx, b = -2.0 * nx * ny, d = 1.0 - 2.0 * ny * ny;
+  out[0] = a * a * s[0] + 2.0 * a * b * s[2] + b * b * s[1];
+  out[1] = b * b * s[0] + 2.0 * b * d * s[2] + d * d * s[1];
+  out[2] = a * b * s[0] + (a * d + b * b) * s[2] + b * d * s[1];
+}
+
+// Across a frictionless interface (section 4.3): no shear, and only compression.
+void slip_traction(double nx, double ny, double& tau_x, double& tau_y) {
+  const double s_nn = std::min(0.0, tau_x * nx + tau_y * ny);
+  tau_x = s_nn * nx;
+  tau_y = s_nn * ny;
 }
 
 }  // namespace
@@ -110,7 +128,9 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
   for (long f = 0; f < n_faces; ++f) {
     const FaceKind kind = coupling.face_kind[f];
     if (kind == FaceKind::free_surface || face_parted[f]) {
-      // Void/material face (criterion ii) or a parted interface: no traction, no work.
+      // Void/material face (criterion ii) or a face the hydro step let part (HydroOperator::
+      // face_parted: tension beyond the limit, or a slip interface in tension): no traction,
+      // no work.
       face_traction_x_[f] = face_traction_y_[f] = face_power_[f] = 0.0;
       continue;
     }
@@ -128,23 +148,23 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
     edge_stress(l, left);
     double u_tangential;
     const double tx = -ny, ty = nx;  // t: n turned 90 degrees counter-clockwise
-    if (kind == FaceKind::outflow) {
-      // Transmissive: the cell's own stress lies beyond the side (as the hydro step's state).
-      for (int k = 0; k < 3; ++k) right[k] = left[k];
-      u_tangential = particles.u[l] * tx + particles.v[l] * ty;
-    } else if (kind == FaceKind::wall) {
-      // The ghost side is the mirror image of the left side: R s R with R = I - 2 n n^T.
-      const double a = 1.0 - 2.0 * nx * nx, b = -2.0 * nx * ny, d = 1.0 - 2.0 * ny * ny;
-      right[0] = a * a * left[0] + 2.0 * a * b * left[2] + b * b * left[1];
-      right[1] = b * b * left[0] + 2.0 * b * d * left[2] + d * d * left[1];
-      right[2] = a * b * left[0] + (a * d + b * b) * left[2] + b * d * left[1];
-      u_tangential = particles.u[l] * tx + particles.v[l] * ty;  // unchanged by the mirror
-    } else {
-      edge_stress(r, right);
-      // Linear interpolation of the particle velocities to where the segment between them
-      // crosses the face (its midpoint, on a Voronoi mesh).
-      const int rp = mesh.particle_of(r);
-      u_tangential = 0.5 * ((particles.u[l] + particles.u[rp]) * tx + (particles.v[l] + particles.v[rp]) * ty);
+    // The other side, by the kind of face.
+    switch (kind) {
+      case FaceKind::outflow:  // transmissive: the cell's own stress beyond (as in the hydro step)
+        for (int k = 0; k < 3; ++k) right[k] = left[k];
+        u_tangential = particles.u[l] * tx + particles.v[l] * ty;
+        break;
+      case FaceKind::wall:  // the mirror image; the tangential velocity is unchanged by it
+        mirrored_stress(nx, ny, left, right);
+        u_tangential = particles.u[l] * tx + particles.v[l] * ty;
+        break;
+      default: {  // two cells (welded, across a seam, or a slip interface)
+        edge_stress(r, right);
+        // Linear interpolation of the particle velocities to where the segment between them
+        // crosses the face (its midpoint, on a Voronoi mesh).
+        const int rp = mesh.particle_of(r);
+        u_tangential = 0.5 * ((particles.u[l] + particles.u[rp]) * tx + (particles.v[l] + particles.v[rp]) * ty);
+      }
     }
     const double s_xx = 0.5 * (left[0] + right[0]);  // eq. (36)
     const double s_yy = 0.5 * (left[1] + right[1]);
@@ -152,12 +172,7 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
     // Traction on the left cell's face, tau = s_avg n, and its power at w = u* n + u_tt t.
     double tau_x = s_xx * nx + s_xy * ny, tau_y = s_xy * nx + s_yy * ny;
     const double u_normal = face_velocity[f];
-    if (kind == FaceKind::slip_interface) {
-      // No shear, and only compression, across a frictionless interface (section 4.3).
-      const double s_nn = std::min(0.0, tau_x * nx + tau_y * ny);
-      tau_x = s_nn * nx;
-      tau_y = s_nn * ny;
-    }
+    if (kind == FaceKind::slip_interface) slip_traction(nx, ny, tau_x, tau_y);
     face_traction_x_[f] = tau_x;
     face_traction_y_[f] = tau_y;
     face_power_[f] = tau_x * (u_normal * nx + u_tangential * tx) + tau_y * (u_normal * ny + u_tangential * ty);

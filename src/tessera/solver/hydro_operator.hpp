@@ -22,6 +22,7 @@
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/riemann/riemann_solver.hpp"
 #include "tessera/solver/cell_coupling.hpp"
+#include "tessera/solver/hydro_face_rules.hpp"
 #include "tessera/solver/run_control.hpp"
 
 namespace tessera {
@@ -57,10 +58,7 @@ class HydroOperator {
   Reconstruction reconstruction_;
   VoidControl void_control_;
   std::vector<InflowSpec> inflow_;  // wall faces on these segments are pistons (section 4.4)
-  // Primitive fields at all points (cells then ghosts) and their limited cell gradients.
-  std::vector<double> density_, pressure_, velocity_x_, velocity_y_;
-  std::vector<double> density_gx_, density_gy_, pressure_gx_, pressure_gy_;
-  std::vector<double> velocity_x_gx_, velocity_x_gy_, velocity_y_gx_, velocity_y_gy_;
+  ReconstructedFields fields_;
   std::vector<double> face_velocity_, face_pressure_;              // left cell's view
   std::vector<double> face_velocity_right_, face_pressure_right_;  // right cell's view
   std::vector<std::uint8_t> face_parted_;
