@@ -82,7 +82,7 @@ void BM_HydroOperator(benchmark::State& state) {
   coupling.prepare(mesh, points, p, false);
   const Particles initial = p;
   for (auto _ : state) {
-    hydro.apply(1e-9, mesh, points, coupling, materials, p);
+    hydro.apply(1e-9, mesh, points, coupling, PlanarCoordinates(), materials, p);
     state.PauseTiming();
     p = initial;
     state.ResumeTiming();
@@ -117,7 +117,7 @@ void BM_DeviatoricOperator(benchmark::State& state) {
   DeviatoricOperator deviatoric;
   const Particles initial = p;
   for (auto _ : state) {
-    deviatoric.apply(1e-9, mesh, points, coupling, materials, face_velocity, no_parting, p);
+    deviatoric.apply(1e-9, mesh, points, coupling, PlanarCoordinates(), materials, face_velocity, no_parting, p);
     state.PauseTiming();
     p = initial;
     state.ResumeTiming();

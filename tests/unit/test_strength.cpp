@@ -156,7 +156,7 @@ TEST(DeviatoricOperator, StressOfARigidlyRotatingBlockRotatesAsATensor) {
   for (int half = 1; half <= 2; ++half) {
     for (int s = 0; s < steps / 2; ++s) {
       impose_rotation();
-      deviatoric.apply(dt, mesh, points, coupling, materials, face_velocity, no_parting, p);
+      deviatoric.apply(dt, mesh, points, coupling, PlanarCoordinates(), materials, face_velocity, no_parting, p);
     }
     EXPECT_GT(check_turned(0.25 * M_PI * half), 250);  // an eighth, then a quarter turn
   }

@@ -11,6 +11,7 @@
 
 #include "tessera/core/domain.hpp"
 #include "tessera/core/particles.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/mesh.hpp"
 
 namespace tessera {
@@ -23,11 +24,12 @@ struct BoundaryFlow {
   // its specific momentum and energy.
   void add_particle(const Particles& particles, std::size_t i, Side side, double share = 1.0);
   // The hydro step's boundary faces: the cell received -dt p* n S and -dt p* u* S.
-  void add_pressure_fluxes(double dt, const Mesh& mesh, const Particles& particles,
-                           const std::vector<double>& face_pressure,
+  void add_pressure_fluxes(double dt, const Mesh& mesh, const Coordinates& coordinates,
+                           const Particles& particles, const std::vector<double>& face_pressure,
                            const std::vector<double>& face_velocity);
   // The deviatoric step's boundary faces: the cell received dt tau S and dt tau . w S.
-  void add_traction_fluxes(double dt, const Mesh& mesh, const Particles& particles,
+  void add_traction_fluxes(double dt, const Mesh& mesh, const Coordinates& coordinates,
+                           const Particles& particles,
                            const std::vector<double>& traction_x,
                            const std::vector<double>& traction_y,
                            const std::vector<double>& power);

@@ -1,6 +1,7 @@
 #include "tessera/solver/deviatoric_operator.hpp"
 
 #include <algorithm>
+#include <span>
 
 #include "tessera/numerics/ghost_values.hpp"
 #include "tessera/strength/stress_rotation.hpp"
@@ -19,10 +20,12 @@ StrengthState strength_state(const Particles& p, long i) {
 }
 
 // Hooke's law for the deviator (eq. 24) over dt plus the rotation correction delta (eqs 31,
-// 42). delta is already an increment over the step and is added once (docs/method.md, "Strength").
+// 42). delta is already an increment over the step and is added once (docs/method.md,
+// "Strength"). `volumetric` is eq. (32)'s rate, with the geometry's out-of-plane part
+// (mesh/coordinates.hpp).
 StressIncrement elastic_increment(double dt, double mu, double u_x, double u_y, double v_x,
-                                  double v_y, double s_xx, double s_yy, double s_xy) {
-  const double volumetric = u_x + v_y;                                     // eq. (32)
+                                  double v_y, double volumetric, double s_xx, double s_yy,
+                                  double s_xy) {
   const StressIncrement delta =
       rotation_correction(s_xx, s_yy, s_xy, 0.5 * (v_x - u_y) * dt);       // eq. (35)
   return {2.0 * mu * (u_x - volumetric / 3.0) * dt + delta.xx,
@@ -49,14 +52,16 @@ void slip_traction(double nx, double ny, double& tau_x, double& tau_y) {
 }  // namespace
 
 void DeviatoricOperator::apply(double dt, const Mesh& mesh, const PointPositions& points,
-                               const CellCoupling& coupling, const MaterialTable& materials,
+                               const CellCoupling& coupling, const Coordinates& coordinates,
+                               const MaterialTable& materials,
                                const std::vector<double>& face_velocity,
                                const std::vector<std::uint8_t>& face_parted, Particles& particles) {
   velocity_gradient(mesh, coupling, particles, hydro_gradient_);  // of u~
-  predict_stress(dt, materials, particles);                               // stage 1
-  strength_flux(dt, mesh, points, coupling, face_velocity, face_parted, particles);  // stage 2
+  predict_stress(dt, coordinates, materials, particles);          // stage 1
+  strength_flux(dt, mesh, points, coupling, coordinates, face_velocity, face_parted,
+                particles);                                       // stage 2
   velocity_gradient(mesh, coupling, particles, final_gradient_);  // of u^{n+1}
-  final_stress(dt, materials, particles);                                 // stage 3
+  final_stress(dt, coordinates, materials, particles);            // stage 3
 }
 
 // Least-squares velocity gradients over coupled neighbours (eq. 32's "plane fitted to the
@@ -70,7 +75,8 @@ void DeviatoricOperator::velocity_gradient(const Mesh& mesh, const CellCoupling&
 }
 
 // Stage 1, eq. (31): s_bar = s^n + 2 mu (eps_dot - eps_dot_vol / 3) dt + delta.
-void DeviatoricOperator::predict_stress(double dt, const MaterialTable& materials,
+void DeviatoricOperator::predict_stress(double dt, const Coordinates& coordinates,
+                                        const MaterialTable& materials,
                                         const Particles& particles) {
   const auto n = static_cast<long>(particles.size());
   shear_modulus_.resize(n);
@@ -90,8 +96,9 @@ void DeviatoricOperator::predict_stress(double dt, const MaterialTable& material
     shear_modulus_[i] = mu;
     const double s_xx = particles.deviatoric_xx[i], s_yy = particles.deviatoric_yy[i];
     const double s_xy = particles.deviatoric_xy[i];
-    const StressIncrement d =
-        elastic_increment(dt, mu, g.u_x[i], g.u_y[i], g.v_x[i], g.v_y[i], s_xx, s_yy, s_xy);
+    const double volumetric = coordinates.volumetric_strain_rate(static_cast<int>(i), g.u_x[i], g.v_y[i]);
+    const StressIncrement d = elastic_increment(dt, mu, g.u_x[i], g.u_y[i], g.v_x[i], g.v_y[i],
+                                                volumetric, s_xx, s_yy, s_xy);
     double xx = s_xx + d.xx, yy = s_yy + d.yy, xy = s_xy + d.xy;
     // The flux must not see a stress the material cannot carry: the prediction is returned
     // onto the yield surface too (docs/method.md: without this a steadily flowing shell feels
@@ -105,7 +112,7 @@ void DeviatoricOperator::predict_stress(double dt, const MaterialTable& material
 
 // Stage 2, eqs (36)-(41).
 void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointPositions& points,
-                                       const CellCoupling& coupling,
+                                       const CellCoupling& coupling, const Coordinates& coordinates,
                                        const std::vector<double>& face_velocity,
                                        const std::vector<std::uint8_t>& face_parted,
                                        Particles& particles) {
@@ -180,16 +187,21 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
 
   // Conservative update, eq. (40): m u^{n+1} = m u~ + dt sum S tau, m E^{n+1} = m E~ + dt sum S tau.w
   const auto n = static_cast<long>(mesh.n_cells);
+  const std::span<const double> area = coordinates.face_area(mesh);
+  const bool sources = coordinates.has_momentum_sources();
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
     double force_x = 0.0, force_y = 0.0, power = 0.0;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];
-      const double weight = mesh.outward_sign(f, static_cast<int>(c)) * mesh.face_length[f];
+      const double weight = mesh.outward_sign(f, static_cast<int>(c)) * area[f];
       force_x += weight * face_traction_x_[f];
       force_y += weight * face_traction_y_[f];
       power += weight * face_power_[f];
     }
+    if (sources)
+      coordinates.stress_source(mesh, static_cast<int>(c), predicted_xx_[c], predicted_yy_[c],
+                                predicted_xy_[c], force_x, force_y);
     if (force_x == 0.0 && force_y == 0.0 && power == 0.0) continue;
     const double m = particles.mass[c];
     const double u = particles.u[c], v = particles.v[c];
@@ -202,7 +214,8 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
 }
 
 // Stage 3, eqs (42)-(44): time-centred rates, rotation from s^n, radial return.
-void DeviatoricOperator::final_stress(double dt, const MaterialTable& materials, Particles& particles) {
+void DeviatoricOperator::final_stress(double dt, const Coordinates& coordinates,
+                                      const MaterialTable& materials, Particles& particles) {
   const auto n = static_cast<long>(particles.size());
   plastic_work_per_particle_.resize(n);
   const VelocityGradient& a = hydro_gradient_;
@@ -215,9 +228,11 @@ void DeviatoricOperator::final_stress(double dt, const MaterialTable& materials,
     const double mu = shear_modulus_[i];
     double s_xx = particles.deviatoric_xx[i], s_yy = particles.deviatoric_yy[i];
     double s_xy = particles.deviatoric_xy[i];
+    const double u_x = 0.5 * (a.u_x[i] + b.u_x[i]), u_y = 0.5 * (a.u_y[i] + b.u_y[i]);
+    const double v_x = 0.5 * (a.v_x[i] + b.v_x[i]), v_y = 0.5 * (a.v_y[i] + b.v_y[i]);
     const StressIncrement d = elastic_increment(
-        dt, mu, 0.5 * (a.u_x[i] + b.u_x[i]), 0.5 * (a.u_y[i] + b.u_y[i]),
-        0.5 * (a.v_x[i] + b.v_x[i]), 0.5 * (a.v_y[i] + b.v_y[i]), s_xx, s_yy, s_xy);  // eq. (43)
+        dt, mu, u_x, u_y, v_x, v_y, coordinates.volumetric_strain_rate(static_cast<int>(i), u_x, v_y),
+        s_xx, s_yy, s_xy);  // eq. (43)
     s_xx += d.xx;
     s_yy += d.yy;
     s_xy += d.xy;

@@ -17,6 +17,7 @@
 
 #include "tessera/core/particles.hpp"
 #include "tessera/material/material.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/cell_coupling.hpp"
@@ -30,7 +31,8 @@ class DeviatoricOperator {
   // hydro operator of this step (its left cell's view); face_parted: 1 where the hydro step
   // let the two sides part (free surfaces, frictionless interfaces in tension).
   void apply(double dt, const Mesh& mesh, const PointPositions& points,
-             const CellCoupling& coupling, const MaterialTable& materials,
+             const CellCoupling& coupling, const Coordinates& coordinates,
+             const MaterialTable& materials,
              const std::vector<double>& face_velocity,
              const std::vector<std::uint8_t>& face_parted, Particles& particles);
 
@@ -49,11 +51,14 @@ class DeviatoricOperator {
   };
   void velocity_gradient(const Mesh& mesh, const CellCoupling& coupling,
                          const Particles& particles, VelocityGradient& out);
-  void predict_stress(double dt, const MaterialTable& materials, const Particles& particles);
+  void predict_stress(double dt, const Coordinates& coordinates, const MaterialTable& materials,
+                      const Particles& particles);
   void strength_flux(double dt, const Mesh& mesh, const PointPositions& points,
-                     const CellCoupling& coupling, const std::vector<double>& face_velocity,
+                     const CellCoupling& coupling, const Coordinates& coordinates,
+                     const std::vector<double>& face_velocity,
                      const std::vector<std::uint8_t>& face_parted, Particles& particles);
-  void final_stress(double dt, const MaterialTable& materials, Particles& particles);
+  void final_stress(double dt, const Coordinates& coordinates, const MaterialTable& materials,
+                    Particles& particles);
 
   std::vector<double> velocity_x_, velocity_y_;  // at all points
   VelocityGradient hydro_gradient_, final_gradient_;  // of u~ and of u^{n+1}

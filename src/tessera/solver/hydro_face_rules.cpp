@@ -23,11 +23,12 @@ double clip_to_own_half(double face_value, double own, double other) {
 }  // namespace
 
 HydroFaceRules::HydroFaceRules(const Mesh& mesh, const PointPositions& points,
-                               const MaterialTable& materials, const Particles& particles,
-                               const ReconstructedFields& fields, const RiemannSolver& riemann,
-                               const VoidControl& void_control)
+                               const Coordinates& coordinates, const MaterialTable& materials,
+                               const Particles& particles, const ReconstructedFields& fields,
+                               const RiemannSolver& riemann, const VoidControl& void_control)
     : mesh_(mesh),
       points_(points),
+      cell_volume_(coordinates.cell_volume(mesh)),
       materials_(materials),
       particles_(particles),
       fields_(fields),
@@ -72,7 +73,7 @@ void HydroFaceRules::clip(RiemannSide& face, const RiemannSide& own, const Riema
 RiemannSide HydroFaceRules::piston_image(const RiemannSide& void_side,
                                          const RiemannSide& material_side, int material_cell,
                                          double toward_material) const {
-  const double volume_error = (mesh_.cell_area[material_cell] - particles_.volume(material_cell)) /
+  const double volume_error = (cell_volume_[material_cell] - particles_.volume(material_cell)) /
                               particles_.volume(material_cell);
   const double gain =
       void_control_.gain * std::sqrt(mesh_.cell_area[material_cell]) / void_control_.flow_time;

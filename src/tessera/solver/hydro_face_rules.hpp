@@ -4,10 +4,12 @@
 // left to right) and pressure p* that each side sees (paper section 3.3; docs/method.md,
 // "Boundaries", "Tension limits: faces part", "Void particles").
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "tessera/core/particles.hpp"
 #include "tessera/material/material.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/riemann/riemann_solver.hpp"
@@ -33,9 +35,10 @@ struct FaceSolution {
 
 class HydroFaceRules {
  public:
-  HydroFaceRules(const Mesh& mesh, const PointPositions& points, const MaterialTable& materials,
-                 const Particles& particles, const ReconstructedFields& fields,
-                 const RiemannSolver& riemann, const VoidControl& void_control);
+  HydroFaceRules(const Mesh& mesh, const PointPositions& points, const Coordinates& coordinates,
+                 const MaterialTable& materials, const Particles& particles,
+                 const ReconstructedFields& fields, const RiemannSolver& riemann,
+                 const VoidControl& void_control);
 
   // A reflective wall, or an inflow aperture's piston, moving at wall_velocity along n: the
   // mirror image of the cell's state, so u* = wall_velocity (section 4.4).
@@ -62,6 +65,7 @@ class HydroFaceRules {
 
   const Mesh& mesh_;
   const PointPositions& points_;
+  std::span<const double> cell_volume_;
   const MaterialTable& materials_;
   const Particles& particles_;
   const ReconstructedFields& fields_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -26,11 +27,11 @@ HydroOperator::HydroOperator(std::shared_ptr<const RiemannSolver> riemann,
       inflow_(std::move(inflow)) {}
 
 void HydroOperator::apply(double dt, const Mesh& mesh, const PointPositions& points,
-                          const CellCoupling& coupling, const MaterialTable& materials,
-                          Particles& particles) {
+                          const CellCoupling& coupling, const Coordinates& coordinates,
+                          const MaterialTable& materials, Particles& particles) {
   reconstruct(mesh, coupling, particles);
-  solve_faces(mesh, points, coupling, materials, particles);
-  update_cells(dt, mesh, particles);
+  solve_faces(mesh, points, coupling, coordinates, materials, particles);
+  update_cells(dt, mesh, coordinates, particles);
 }
 
 void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
@@ -90,13 +91,14 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
 }
 
 void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
-                                const CellCoupling& coupling, const MaterialTable& materials,
-                                const Particles& particles) {
+                                const CellCoupling& coupling, const Coordinates& coordinates,
+                                const MaterialTable& materials, const Particles& particles) {
   const auto n_faces = static_cast<long>(mesh.n_faces());
   for (auto* a : {&face_velocity_, &face_pressure_, &face_velocity_right_, &face_pressure_right_})
     a->resize(n_faces);
   face_parted_.resize(n_faces);
-  const HydroFaceRules rules(mesh, points, materials, particles, fields_, *riemann_, void_control_);
+  const HydroFaceRules rules(mesh, points, coordinates, materials, particles, fields_, *riemann_,
+                             void_control_);
   // The kinematic void has no hydrodynamics: faces between void cells carry nothing.
   const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
 #pragma omp parallel for schedule(static)
@@ -125,8 +127,11 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
   }
 }
 
-void HydroOperator::update_cells(double dt, const Mesh& mesh, Particles& particles) const {
+void HydroOperator::update_cells(double dt, const Mesh& mesh, const Coordinates& coordinates,
+                                 Particles& particles) const {
   const auto n = static_cast<long>(mesh.n_cells);
+  const std::span<const double> area = coordinates.face_area(mesh);
+  const bool sources = coordinates.has_momentum_sources();
   const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
   long bad_cell = -1;
 #pragma omp parallel for schedule(static) reduction(max : bad_cell)
@@ -137,15 +142,17 @@ void HydroOperator::update_cells(double dt, const Mesh& mesh, Particles& particl
       const int f = mesh.cell_faces[k];
       const bool is_left = mesh.face_left[f] == static_cast<int>(c);
       const double sign = is_left ? 1.0 : -1.0;
-      const double length = mesh.face_length[f];
+      const double s_k = area[f];
       // This cell's view of the face: the same u*, p* for both sides except at free surfaces.
       const double u_out = sign * (is_left ? face_velocity_[f] : face_velocity_right_[f]);
       const double p_star = is_left ? face_pressure_[f] : face_pressure_right_[f];
-      volume_rate += u_out * length;
-      force_x -= p_star * sign * mesh.face_normal_x[f] * length;
-      force_y -= p_star * sign * mesh.face_normal_y[f] * length;
-      power -= p_star * u_out * length;
+      volume_rate += u_out * s_k;
+      force_x -= p_star * sign * mesh.face_normal_x[f] * s_k;
+      force_y -= p_star * sign * mesh.face_normal_y[f] * s_k;
+      power -= p_star * u_out * s_k;
     }
+    if (sources)
+      coordinates.pressure_source(mesh, static_cast<int>(c), particles.pressure[c], force_x, force_y);
     const double m = particles.mass[c];
     const double u = particles.u[c], v = particles.v[c];
     const double total_energy = particles.internal_energy[c] + 0.5 * (u * u + v * v);

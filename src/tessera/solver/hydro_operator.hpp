@@ -18,6 +18,7 @@
 
 #include "tessera/core/particles.hpp"
 #include "tessera/material/material.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/riemann/riemann_solver.hpp"
@@ -36,7 +37,8 @@ class HydroOperator {
   // sound speed are left for the caller to re-evaluate. Throws PhysicsError when a cell's
   // volume would become non-positive.
   void apply(double dt, const Mesh& mesh, const PointPositions& points,
-             const CellCoupling& coupling, const MaterialTable& materials, Particles& particles);
+             const CellCoupling& coupling, const Coordinates& coordinates,
+             const MaterialTable& materials, Particles& particles);
 
   // The contact velocity u* (along the face normal, left to right) and pressure p* of every
   // face from the last apply(), as the face's left cell sees them. Only at a free surface
@@ -51,8 +53,10 @@ class HydroOperator {
  private:
   void reconstruct(const Mesh& mesh, const CellCoupling& coupling, const Particles& particles);
   void solve_faces(const Mesh& mesh, const PointPositions& points, const CellCoupling& coupling,
-                   const MaterialTable& materials, const Particles& particles);
-  void update_cells(double dt, const Mesh& mesh, Particles& particles) const;
+                   const Coordinates& coordinates, const MaterialTable& materials,
+                   const Particles& particles);
+  void update_cells(double dt, const Mesh& mesh, const Coordinates& coordinates,
+                    Particles& particles) const;
 
   std::shared_ptr<const RiemannSolver> riemann_;
   Reconstruction reconstruction_;

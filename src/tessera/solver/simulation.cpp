@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -34,6 +35,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
       materials_(std::move(materials)),
       particles_(std::move(particles)),
       run_(run),
+      coordinates_(std::make_unique<PlanarCoordinates>()),
       hydro_(make_riemann_solver(run.riemann_solver), run.reconstruction, run.void_control,
              run.inflow),
       inflow_(run.inflow, domain),
@@ -42,8 +44,8 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
   has_void_ = has_void(particles_, run.inflow);
   inflow_.add_layers(particles_, materials_);
   rebuild_mesh();
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    particles_.mass[i] = particles_.density[i] * mesh_.cell_area[i];
+  const std::span<const double> volume = coordinates_->cell_volume(mesh_);
+  for (std::size_t i = 0; i < particles_.size(); ++i) particles_.mass[i] = particles_.density[i] * volume[i];
   update_equation_of_state(particles_, materials_);
   check_state();
 }
@@ -56,6 +58,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       run_(run),
       mesh_(std::move(state.mesh)),
       points_(std::move(state.points)),
+      coordinates_(std::make_unique<PlanarCoordinates>()),
       hydro_(make_riemann_solver(run.riemann_solver), run.reconstruction, run.void_control,
              run.inflow),
       inflow_(run.inflow, domain),
@@ -118,7 +121,8 @@ void Simulation::update_signal_speed() {
 // error names the particle that limits the step.
 double Simulation::stable_timestep() {
   const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
-  const StableStep stable = cfl_timestep(mesh_, particles_, signal_speed_, run_.cfl, void_has_step);
+  const StableStep stable =
+      cfl_timestep(mesh_, *coordinates_, particles_, signal_speed_, run_.cfl, void_has_step);
   limiting_cell_ = stable.cell;
   limiting_material_ = particles_.material[stable.cell];
   limiting_is_void_ = particles_.is_void[stable.cell] != 0;
@@ -177,15 +181,16 @@ double Simulation::step(double max_dt) {
   old_v_ = particles_.v;
   try {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces);
-    hydro_.apply(dt, mesh_, points_, coupling_, materials_, particles_);
-    boundary_flow_.add_pressure_fluxes(dt, mesh_, particles_, hydro_.face_pressure(),
-                                       hydro_.face_velocity());
+    hydro_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_, particles_);
+    boundary_flow_.add_pressure_fluxes(dt, mesh_, *coordinates_, particles_,
+                                       hydro_.face_pressure(), hydro_.face_velocity());
     generator_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
                        old_u_, old_v_, face_u_, face_v_);
     if (any_strength_) {
-      deviatoric_.apply(dt, mesh_, points_, coupling_, materials_, hydro_.face_velocity(),
-                        hydro_.face_parted(), particles_);
-      boundary_flow_.add_traction_fluxes(dt, mesh_, particles_, deviatoric_.face_traction_x(),
+      deviatoric_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_,
+                        hydro_.face_velocity(), hydro_.face_parted(), particles_);
+      boundary_flow_.add_traction_fluxes(dt, mesh_, *coordinates_, particles_,
+                                         deviatoric_.face_traction_x(),
                                          deviatoric_.face_traction_y(), deviatoric_.face_power());
       plastic_work_ += deviatoric_.plastic_work();
     }
@@ -194,7 +199,7 @@ double Simulation::step(double max_dt) {
   }
   update_equation_of_state(particles_, materials_);
   if (run_.void_control.motion == VoidMotion::kinematic)
-    kinematic_void_.update_velocities(dt, mesh_, points_, run_.inflow, particles_);
+    kinematic_void_.update_velocities(dt, mesh_, points_, *coordinates_, run_.inflow, particles_);
   move_particles(dt);
   time_ += dt;
   last_dt_ = dt;
@@ -221,7 +226,8 @@ double Simulation::step(double max_dt) {
     rebuild = !update_mesh_geometry(points_, mesh_,
                                     kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
                                                    : std::span<const std::uint8_t>()) ||
-              (has_void_ && void_population_.removal_due(mesh_, points_, run_.void_control, particles_));
+              (has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
+                                                    run_.void_control, particles_));
   }
   if (rebuild) {
     try {
@@ -230,7 +236,7 @@ double Simulation::step(double max_dt) {
       // made again for the new set (solver/void_population.hpp).
       if (has_void_) {
         const VoidPopulationChange change =
-            void_population_.adjust(mesh_, points_, run_.void_control, particles_);
+            void_population_.adjust(mesh_, points_, *coordinates_, run_.void_control, particles_);
         void_removed_ += change.removed;
         void_added_ += change.added;
         if (change.any()) build_mesh();

@@ -15,6 +15,7 @@
 #include "tessera/core/domain.hpp"
 #include "tessera/core/particles.hpp"
 #include "tessera/material/material.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
@@ -75,6 +76,7 @@ class Simulation {
   const MaterialTable& materials() const { return materials_; }
   const Domain& domain() const { return domain_; }
   const RunControl& run_control() const { return run_; }
+  const Coordinates& coordinates() const { return *coordinates_; }
 
  private:
   void rebuild_mesh();
@@ -92,6 +94,7 @@ class Simulation {
   PointPositions points_;
   VoronoiMeshBuilder mesh_builder_;
   CellCoupling coupling_;
+  std::unique_ptr<const Coordinates> coordinates_;  // planar (mesh/coordinates.hpp)
   HydroOperator hydro_;
   DeviatoricOperator deviatoric_;
   InflowAperture inflow_;

@@ -9,8 +9,9 @@ namespace tessera {
 namespace {
 
 // h_c / (c_c + |du|_c), the CFL step of cell c at Courant number 1.
-double cell_crossing_time(const Mesh& mesh, const Particles& particles,
-                          const std::vector<double>& signal_speed, long c, bool void_has_step) {
+double cell_crossing_time(const Mesh& mesh, const Coordinates& coordinates,
+                          const Particles& particles, const std::vector<double>& signal_speed,
+                          long c, bool void_has_step) {
   // A kinematic void cell has no waves; it only must not be crossed in one step by the
   // relative motion of its neighbours (its signal speed counts as zero).
   const bool kinematic_void = !void_has_step && particles.is_void[c];
@@ -32,15 +33,18 @@ double cell_crossing_time(const Mesh& mesh, const Particles& particles,
   // A material cell's own volume m / rho bounds its size too: where the mesh gives it more
   // room than it has (V_ERR > 0, eq. 46) its faces must not sweep its volume away in a step.
   const double area = kinematic_void ? mesh.cell_area[c]
-                                     : std::min(mesh.cell_area[c], particles.volume(c));
+                                     : std::min(mesh.cell_area[c],
+                                                coordinates.in_plane_area(mesh, static_cast<int>(c),
+                                                                          particles.volume(c)));
   const double size = 2.0 * area / perimeter;
   return size / ((kinematic_void ? 0.0 : signal_speed[c]) + velocity_jump);
 }
 
 }  // namespace
 
-StableStep cfl_timestep(const Mesh& mesh, const Particles& particles,
-                        const std::vector<double>& signal_speed, double cfl, bool void_has_step) {
+StableStep cfl_timestep(const Mesh& mesh, const Coordinates& coordinates,
+                        const Particles& particles, const std::vector<double>& signal_speed,
+                        double cfl, bool void_has_step) {
   const auto n = static_cast<long>(mesh.n_cells);
   // The smallest crossing time over material cells and over void cells, each with its cell
   // (the lowest index among equals, whatever the thread count; a NaN wins: the worst of all).
@@ -62,7 +66,7 @@ StableStep cfl_timestep(const Mesh& mesh, const Particles& particles,
     Smallest my_material, my_void;
 #pragma omp for schedule(static) nowait
     for (long c = 0; c < n; ++c) {
-      const double t = cell_crossing_time(mesh, particles, signal_speed, c, void_has_step);
+      const double t = cell_crossing_time(mesh, coordinates, particles, signal_speed, c, void_has_step);
       if (!void_has_step && particles.is_void[c])
         my_void.take(t, c);
       else

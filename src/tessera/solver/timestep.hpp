@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tessera/core/particles.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 
@@ -26,7 +27,8 @@ struct StableStep {
   double dt;         // CFL times the smallest crossing time
   std::size_t cell;  // the cell that sets it (the lowest index among equals)
 };
-StableStep cfl_timestep(const Mesh& mesh, const Particles& particles,
-                        const std::vector<double>& signal_speed, double cfl, bool void_has_step);
+StableStep cfl_timestep(const Mesh& mesh, const Coordinates& coordinates,
+                        const Particles& particles, const std::vector<double>& signal_speed,
+                        double cfl, bool void_has_step);
 
 }  // namespace tessera

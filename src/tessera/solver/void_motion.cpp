@@ -13,6 +13,7 @@ constexpr double kVolumeErrorRelaxation = 0.2;
 }  // namespace
 
 void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPositions& points,
+                                      const Coordinates& coordinates,
                                       const std::vector<InflowSpec>& inflow,
                                       Particles& particles) {
   const auto n = static_cast<long>(mesh.n_cells);
@@ -69,7 +70,7 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       // A material neighbour: follow it, drawn toward it so as to remove its share S_k / S_void
       // of a fraction of the material cell's area error within this step: moving the face's
       // particle by d along n moves the face by d / 2 and changes the cell's area by S_k d / 2.
-      const double excess = mesh.cell_area[nb] - particles.volume(nb);
+      const double excess = mesh.cell_area[nb] - coordinates.in_plane_area(mesh, nb, particles.volume(nb));
       const double pull =
           kVolumeErrorRelaxation * 2.0 * excess / (void_face_length_[nb] * dt);
       surface_weight += length;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tessera/core/particles.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/inflow_spec.hpp"
@@ -30,7 +31,8 @@ class KinematicVoid {
   // level and the void velocities of the old; material particles are untouched. Walls move
   // at the inflow speed on inflow apertures and are at rest elsewhere.
   void update_velocities(double dt, const Mesh& mesh, const PointPositions& points,
-                         const std::vector<InflowSpec>& inflow, Particles& particles);
+                         const Coordinates& coordinates, const std::vector<InflowSpec>& inflow,
+                         Particles& particles);
 
  private:
   std::vector<double> new_u_, new_v_;

@@ -7,7 +7,8 @@ namespace tessera {
 namespace {
 
 // The reference area of void cell c (see the header).
-double reference_area(const Mesh& mesh, const Particles& particles, int c) {
+double reference_area(const Mesh& mesh, const Coordinates& coordinates, const Particles& particles,
+                      int c) {
   double material_area = 0.0;
   int material_neighbours = 0;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
@@ -18,7 +19,8 @@ double reference_area(const Mesh& mesh, const Particles& particles, int c) {
     material_area += mesh.cell_area[nb];
     ++material_neighbours;
   }
-  return material_neighbours > 0 ? material_area / material_neighbours : particles.volume(c);
+  return material_neighbours > 0 ? material_area / material_neighbours
+                                 : coordinates.in_plane_area(mesh, c, particles.volume(c));
 }
 
 // Whether void cell c is crushed: below fraction of its reference area, or its particle
@@ -44,7 +46,8 @@ bool crushed(const Mesh& mesh, const PointPositions& points, double fraction, do
 // perimeter), so that the removal lowers their volumetric error (eq. 46). A bubble the
 // material fills goes, and void in a closing corner; void drawn into a gap that opens stays.
 // Only cells smaller than their reference: a well-resolved void cell is kept.
-bool closed_by_material(const Mesh& mesh, const Particles& particles, double reference, int c) {
+bool closed_by_material(const Mesh& mesh, const Coordinates& coordinates, const Particles& particles,
+                        double reference, int c) {
   if (mesh.cell_area[c] >= reference) return false;
   double perimeter = 0.0, material_perimeter = 0.0, shortfall = 0.0;
   double mean_u = 0.0, mean_v = 0.0;
@@ -55,7 +58,7 @@ bool closed_by_material(const Mesh& mesh, const Particles& particles, double ref
     const int nb = mesh.neighbour_particle(f, c);
     if (particles.is_void[nb]) continue;
     material_perimeter += mesh.face_length[f];
-    shortfall += particles.volume(nb) - mesh.cell_area[nb];
+    shortfall += coordinates.in_plane_area(mesh, nb, particles.volume(nb)) - mesh.cell_area[nb];
     mean_u += mesh.face_length[f] * particles.u[nb];
     mean_v += mesh.face_length[f] * particles.v[nb];
   }
@@ -96,19 +99,22 @@ int farthest_vertex(const Mesh& mesh, const Particles& particles, int c) {
 }  // namespace
 
 bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
-                                 const VoidControl& control, const Particles& particles) const {
+                                 const Coordinates& coordinates, const VoidControl& control,
+                                 const Particles& particles) const {
   const auto n = static_cast<long>(mesh.n_cells);
   bool due = false;
 #pragma omp parallel for schedule(static) reduction(|| : due)
   for (long c = 0; c < n; ++c)
     if (particles.is_void[c] &&
         crushed(mesh, points, kForcedRemovalShare * control.remove_fraction,
-                reference_area(mesh, particles, static_cast<int>(c)), static_cast<int>(c)))
+                reference_area(mesh, coordinates, particles, static_cast<int>(c)),
+                static_cast<int>(c)))
       due = true;
   return due;
 }
 
 VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositions& points,
+                                            const Coordinates& coordinates,
                                             const VoidControl& control, Particles& particles) {
   const auto n = static_cast<long>(mesh.n_cells);
   remove_.assign(n, 0);
@@ -117,9 +123,9 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
   for (long c = 0; c < n; ++c) {
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
-    const double reference = reference_area(mesh, particles, ci);
+    const double reference = reference_area(mesh, coordinates, particles, ci);
     if (crushed(mesh, points, control.remove_fraction, reference, ci) ||
-        closed_by_material(mesh, particles, reference, ci))
+        closed_by_material(mesh, coordinates, particles, reference, ci))
       remove_[c] = 1;
     else if (mesh.cell_area[c] > control.split_ratio * reference)
       split_toward_vertex_[c] = farthest_vertex(mesh, particles, ci);

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "tessera/core/particles.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/run_control.hpp"
@@ -38,14 +39,15 @@ struct VoidPopulationChange {
 class VoidPopulation {
  public:
   VoidPopulationChange adjust(const Mesh& mesh, const PointPositions& points,
-                              const VoidControl& control, Particles& particles);
+                              const Coordinates& coordinates, const VoidControl& control,
+                              Particles& particles);
   // Whether some void cell of the (convected) mesh is already below kForcedRemovalShare of the
   // removal threshold: then the mesh is rebuilt now, before the closing surfaces overrun the
   // squeezed particle. Cells between the two thresholds wait for the next scheduled rebuild,
   // so that a surface sweeping through void does not force a rebuild at every step.
   static constexpr double kForcedRemovalShare = 0.5;
-  bool removal_due(const Mesh& mesh, const PointPositions& points, const VoidControl& control,
-                   const Particles& particles) const;
+  bool removal_due(const Mesh& mesh, const PointPositions& points, const Coordinates& coordinates,
+                   const VoidControl& control, const Particles& particles) const;
 
  private:
   std::vector<std::uint8_t> remove_;
