@@ -361,10 +361,11 @@ void Builder::make_faces() {
 // nearer to it than its own triangle's points.
 bool Builder::cells_inside_box(double band) const {
   const double tol = kWallSnapFraction * spacing_;
+  const bool any_periodic = domain_->periodic_x() || domain_->periodic_y();
   for (std::size_t v = 0; v < mesh_->n_vertices(); ++v) {
     const double x = mesh_->vertex_x[v], y = mesh_->vertex_y[v];
     const int p = mesh_->vertex_point[3 * v];
-    const double radius = std::hypot(x - points_->x[p], y - points_->y[p]);
+    const double radius = any_periodic ? std::hypot(x - points_->x[p], y - points_->y[p]) : 0.0;
     const bool x_ok = domain_->periodic_x()
                           ? x - radius > domain_->x_min - band && x + radius < domain_->x_max + band
                           : x >= domain_->x_min - tol && x <= domain_->x_max + tol;
