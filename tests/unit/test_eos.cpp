@@ -1,6 +1,7 @@
 // Equations of state: sound speed against finite differences of p(rho, e) via eq. (20),
 // internal_energy_from_pressure round trips, the tension limit, and reference-state values
-// of the paper's materials (Table I aluminium, section 4.2.1 beryllium).
+// of the paper's materials (Table I aluminium, section 4.2.1 beryllium); the Mie-Grueneisen
+// EOS on the Rankine-Hugoniot states of its linear U_s - u_p reference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "tessera/eos/ideal_gas.hpp"
+#include "tessera/eos/mie_gruneisen.hpp"
 #include "tessera/eos/osborne.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
 
@@ -225,6 +227,84 @@ TEST(EosOsborne, TensionLimitClampsPressureButNotSoundSpeed) {
     EXPECT_GE(be.pressure(s.density, s.internal_energy), p_min);
   for (double eta = -0.5; eta <= 0.3; eta += 0.01)
     EXPECT_GE(be.pressure(kBerylliumDensity * (1.0 + eta), 1e4), p_min);
+}
+
+// ---- Mie-Grueneisen (aluminium: Table I's rho0, c0, s and Gamma0 = 2.0) ----
+
+MieGruneisen aluminium_mie_gruneisen(double min_pressure = kNoTensionLimit) {
+  return MieGruneisen(kAluminiumDensity, kAluminiumSoundSpeed, 1.338, 2.0, min_pressure);
+}
+
+TEST(EosMieGruneisen, ReferenceStateHasZeroPressureAndBulkSoundSpeed) {
+  const MieGruneisen al = aluminium_mie_gruneisen();
+  EXPECT_EQ(al.pressure(kAluminiumDensity, 0.0), 0.0);
+  EXPECT_NEAR(std::sqrt(al.sound_speed_squared(kAluminiumDensity, 0.0)), kAluminiumSoundSpeed, 1e-9);
+  EXPECT_EQ(al.default_hugoniot_slope(), 1.338);
+}
+
+// A shock into material at rest with particle velocity u_p runs at U_s = c0 + s u_p; the
+// jump conditions give rho = rho0 U_s / (U_s - u_p), p = rho0 U_s u_p and e = u_p^2 / 2: on
+// the reference curve itself, so the EOS must return p exactly (to round-off).
+TEST(EosMieGruneisen, ShockStatesLieOnTheLinearHugoniot) {
+  const MieGruneisen al = aluminium_mie_gruneisen();
+  for (double u_p : {10.0, 100.0, 500.0, 1000.0, 2000.0, 4000.0}) {
+    const double u_s = kAluminiumSoundSpeed + 1.338 * u_p;
+    const double rho = kAluminiumDensity * u_s / (u_s - u_p);
+    const double p = kAluminiumDensity * u_s * u_p;
+    EXPECT_NEAR(al.pressure(rho, 0.5 * u_p * u_p), p, 1e-12 * p) << "u_p = " << u_p;
+    EXPECT_NEAR(al.internal_energy_from_pressure(rho, p), 0.5 * u_p * u_p, 1e-9 * u_p * u_p);
+  }
+  // By hand at u_p = 2 km/s: U_s = 8004 m/s, p = 2785 x 8004 x 2000 = 44.58 GPa at 1.333 rho0.
+  const double u_s = kAluminiumSoundSpeed + 1.338 * 2000.0;
+  EXPECT_NEAR(al.pressure(kAluminiumDensity * u_s / (u_s - 2000.0), 2e6), 44.58e9, 1e-3 * 44.58e9);
+}
+
+// Off the Hugoniot, p - p_H = Gamma0 rho0 (e - e_H): a hotter state at the same density.
+TEST(EosMieGruneisen, HeatAddsGamma0Rho0PerUnitEnergy) {
+  const MieGruneisen al = aluminium_mie_gruneisen();
+  for (double rho : {0.9 * kAluminiumDensity, kAluminiumDensity, 1.2 * kAluminiumDensity}) {
+    const double gained = al.pressure(rho, 2e5) - al.pressure(rho, 1e5);
+    EXPECT_NEAR(gained, 2.0 * kAluminiumDensity * 1e5, 1e-9 * gained);
+  }
+}
+
+TEST(EosMieGruneisen, SoundSpeedMatchesFiniteDifferences) {
+  const MieGruneisen al = aluminium_mie_gruneisen();
+  int checked = 0;
+  for (const State& s : solid_states(kAluminiumDensity))
+    checked += check_sound_speed_against_finite_differences(al, s, kAluminiumSoundSpeed * kAluminiumSoundSpeed);
+  EXPECT_GT(checked, 45);
+}
+
+TEST(EosMieGruneisen, InternalEnergyFromPressureRoundTrips) {
+  const MieGruneisen al = aluminium_mie_gruneisen();
+  for (const State& s : solid_states(kAluminiumDensity)) check_round_trip(al, s, 1e-6 * (1.0 + s.internal_energy));
+}
+
+// Far beyond the linear Hugoniot's range (eta s > 0.95, rho > 3.5 rho0 here) the reference
+// continues along its tangent: the Hugoniot pressure keeps rising, and pressure and sound
+// speed stay finite at any energy, never a crash.
+TEST(EosMieGruneisen, ExtremeCompressionStaysFinite) {
+  const MieGruneisen al = aluminium_mie_gruneisen();
+  double last = 0.0;
+  for (double ratio = 3.0; ratio <= 10.0; ratio += 0.5) {
+    const double rho = ratio * kAluminiumDensity;
+    const MieGruneisen::Reference ref = al.reference(rho);
+    EXPECT_GT(ref.pressure, last);
+    EXPECT_NEAR(al.pressure(rho, ref.energy), ref.pressure, 1e-12 * ref.pressure);
+    last = ref.pressure;
+    for (double e : {0.0, ref.energy, 10.0 * ref.energy}) {
+      EXPECT_TRUE(std::isfinite(al.pressure(rho, e)));
+      EXPECT_TRUE(std::isfinite(al.sound_speed_squared(rho, e)));
+      EXPECT_GT(al.sound_speed_squared(rho, e), 0.0);
+    }
+  }
+}
+
+TEST(EosMieGruneisen, TensionLimitClampsPressure) {
+  const MieGruneisen al = aluminium_mie_gruneisen(-1e9);
+  EXPECT_EQ(al.pressure(0.8 * kAluminiumDensity, 0.0), -1e9);
+  EXPECT_GT(al.sound_speed_squared(0.8 * kAluminiumDensity, 0.0), 0.0);
 }
 
 }  // namespace

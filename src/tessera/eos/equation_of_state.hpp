@@ -1,6 +1,6 @@
 #pragma once
 // One interface for every equation of state p = p(rho, e) (paper section 2.3).
-// New EOS (Osborne, Mie-Grueneisen) derive from it and register in eos/eos_factory.cpp.
+// Each EOS derives from it and is read from a deck in setup/materials_from_deck.cpp.
 #include <limits>
 #include <string>
 

@@ -8,6 +8,7 @@
 
 #include "tessera/core/error.hpp"
 #include "tessera/eos/ideal_gas.hpp"
+#include "tessera/eos/mie_gruneisen.hpp"
 #include "tessera/eos/osborne.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
 
@@ -15,8 +16,8 @@ namespace tessera {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kEquationsOfState = {"ideal_gas", "stiffened_gas",
-                                                               "osborne"};
+constexpr std::array<std::string_view, 4> kEquationsOfState = {"ideal_gas", "stiffened_gas",
+                                                               "mie_gruneisen", "osborne"};
 constexpr std::array<std::string_view, 1> kStrengthModels = {"elastic_perfectly_plastic"};
 constexpr std::array<std::string_view, 2> kYieldCriteria = {"paper", "plane_strain_von_mises"};
 constexpr double kNoTensionLimit = -std::numeric_limits<double>::infinity();
@@ -37,6 +38,21 @@ void read_stiffened_gas(TableReader& table, Material& material) {
   material.hugoniot_slope = table.require_number("hugoniot_slope", Range::greater_than(0));
   material.eos = std::make_shared<StiffenedGas>(
       reference_density, bulk_sound_speed, gruneisen_gamma, material.hugoniot_slope, min_pressure);
+}
+
+// The Mie-Grueneisen EOS on a linear U_s = c0 + s u_p Hugoniot (eos/mie_gruneisen.hpp): the
+// stiffened gas's keys, gruneisen_gamma being Gamma0 itself (> 0).
+void read_mie_gruneisen(TableReader& table, Material& material) {
+  const double reference_density =
+      table.require_number("reference_density", Range::greater_than(0));
+  const double bulk_sound_speed = table.require_number("bulk_sound_speed", Range::greater_than(0));
+  const double gruneisen_gamma = table.require_number("gruneisen_gamma", Range::greater_than(0));
+  const double min_pressure =
+      table.get_number("min_pressure", kNoTensionLimit, Range::closed(kNoTensionLimit, 0));
+  material.hugoniot_slope = table.require_number("hugoniot_slope", Range::greater_than(0));
+  material.eos = std::make_shared<MieGruneisen>(reference_density, bulk_sound_speed,
+                                                material.hugoniot_slope, gruneisen_gamma,
+                                                min_pressure);
 }
 
 // Eq. (18)'s parameters, in the paper's g-cm-us units (pressures in Mbar), as section 4.2.1
@@ -79,6 +95,8 @@ Material read_material(TableReader& table, std::string name) {
     read_ideal_gas(table, material);
   else if (eos == "stiffened_gas")
     read_stiffened_gas(table, material);
+  else if (eos == "mie_gruneisen")
+    read_mie_gruneisen(table, material);
   else
     read_osborne(table, material);
   if (auto strength = table.get_table("strength")) read_strength(*strength, material);
