@@ -58,6 +58,8 @@ eos = "stiffened_gas"
 reference_density = 900.0
 bulk_sound_speed = 2000.0
 gruneisen_gamma = 1.5
+specific_heat = 2100.0
+room_temperature = 300.0
 hugoniot_slope = 1.5
 min_pressure = -1e8
 

@@ -302,7 +302,7 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
     EXPECT_TRUE(dataset.starts_with('/')) << dataset;
     ++references;
   }
-  EXPECT_EQ(references, 2u * 18u);  // topology, geometry, 15 scalars, velocity
+  EXPECT_EQ(references, 2u * 19u);  // topology, geometry, 16 scalars, velocity
 }
 
 TEST_F(IoTest, CsvExportHasHeaderAndOneRowPerParticle) {

@@ -23,6 +23,10 @@ class EquationOfState {
   // Inverse of pressure() in e at fixed density; used to set up initial states given p.
   virtual double internal_energy_from_pressure(double density, double pressure) const = 0;
 
+  // The density of the reference state (zero pressure and energy) [kg/m^3]; 0 for an EOS
+  // without one (the ideal gas, whose e is all thermal).
+  virtual double reference_density() const { return 0.0; }
+
   // The tension limit: the lowest pressure the material can carry (0 for a gas).
   virtual double min_pressure() const { return -std::numeric_limits<double>::infinity(); }
 

@@ -27,6 +27,7 @@ class MieGruneisen final : public EquationOfState {
   double internal_energy_from_pressure(double density, double pressure) const override;
   double min_pressure() const override { return min_pressure_; }
   double default_hugoniot_slope() const override { return s_; }
+  double reference_density() const override { return rho0_; }
 
   // The reference curve at `density`: pressure and specific energy, and the derivative of
   // the pressure p_ref + Gamma0 rho0 (e - e_ref) along density at fixed e.

@@ -44,7 +44,7 @@ class Osborne final : public EquationOfState {
   double min_pressure() const override { return p_min_; }
   double default_hugoniot_slope() const override { return hugoniot_slope_; }
 
-  double reference_density() const { return rho0_; }
+  double reference_density() const override { return rho0_; }
   // c0 = sqrt(a1 / (rho0 e0)) [m/s]: eq. (20) at the reference state (eta = 0, E' = 0).
   double reference_sound_speed() const;
 

@@ -18,7 +18,7 @@ class StiffenedGas final : public EquationOfState {
   double min_pressure() const override { return min_pressure_; }
   double default_hugoniot_slope() const override { return hugoniot_slope_; }
 
-  double reference_density() const { return rho0_; }
+  double reference_density() const override { return rho0_; }
   double bulk_sound_speed() const { return c0_; }
   double gruneisen_gamma() const { return gamma0_; }
 

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cstdint>
 #include <iterator>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string_view>
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace hdf5;
 
 constexpr const char* snapshot_format = "tessera-snapshot";
-constexpr int snapshot_format_version = 2;  // 2: particle ids
+constexpr int snapshot_format_version = 3;  // 2: particle ids; 3: temperature
 constexpr int xdmf_polygon = 3;  // XDMF cell type id of a polygon in a Mixed topology
 
 template <class T>
@@ -79,6 +80,10 @@ void write_snapshot_file(const fs::path& path, const Particles& p, const Mesh& m
   for_each_particle_array(
       p, [&](const char* name, const auto& values) { write_field(file, name, values); });
   write_field(file, "volume_error", volume_errors(p, mesh));
+  std::vector<double> temperature(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    temperature[i] = materials[p.material[i]].temperature_of(p.density[i], p.internal_energy[i]);
+  write_field(file, "temperature", temperature);
   // Derived for viewing: total stress sigma = -p I + s (eq. 3) and the von Mises stress.
   std::vector<double> stress_xx(p.size()), stress_yy(p.size()), von_mises(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -125,6 +130,8 @@ SnapshotData read_snapshot_file(hid_t file) {
     values = read_field<Element>(file, name, n);
   });
   data.volume_error = read_field<double>(file, "volume_error", n);
+  data.temperature = version < 3 ? std::vector<double>(n, std::numeric_limits<double>::quiet_NaN())
+                                 : read_field<double>(file, "temperature", n);
   data.material_names = read_strings(file, "/materials/names");
   data.cells = cell_polygons_from_mixed_topology(read_flattened<double>(file, "/mesh/vertices"),
                                                 read_flattened<int>(file, "/mesh/topology"), n);
@@ -142,6 +149,7 @@ struct XdmfScalar {
 constexpr XdmfScalar xdmf_scalars[] = {
     {"density", "Float", 8},       {"pressure", "Float", 8},     {"internal_energy", "Float", 8},
     {"sound_speed", "Float", 8},   {"plastic_strain", "Float", 8}, {"volume_error", "Float", 8},
+    {"temperature", "Float", 8},
     {"deviatoric_xx", "Float", 8}, {"deviatoric_yy", "Float", 8}, {"deviatoric_xy", "Float", 8},
     {"stress_xx", "Float", 8},     {"stress_yy", "Float", 8},     {"von_mises", "Float", 8},
     {"id", "Int", 8},              {"material", "Int", 4},       {"is_void", "UChar", 1}};

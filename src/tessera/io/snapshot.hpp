@@ -29,6 +29,7 @@ struct SnapshotData {
   long step = 0;
   Particles particles;
   std::vector<double> volume_error;  // eq. (46), per particle
+  std::vector<double> temperature;   // [K], NaN where the material has no specific heat
   std::vector<std::string> material_names;
   CellPolygons cells;  // the Voronoi polygons, from /mesh
 };

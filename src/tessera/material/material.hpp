@@ -1,12 +1,14 @@
 #pragma once
-// A material: a name, its equation of state, the Hugoniot slope its Riemann problems use, and
-// optionally a strength model with its yield criterion.
+// A material: a name, its equation of state, the Hugoniot slope its Riemann problems use,
+// optionally a strength model with its yield criterion and a temperature model.
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tessera/eos/equation_of_state.hpp"
+#include "tessera/material/temperature.hpp"
 #include "tessera/strength/strength_model.hpp"
 #include "tessera/strength/yield_criterion.hpp"
 
@@ -19,8 +21,15 @@ struct Material {
   // Strength (section 2.2); none for a fluid.
   std::shared_ptr<const StrengthModel> strength;
   YieldCriterion yield_criterion = YieldCriterion::paper;
+  // Temperature, when the material gives a specific heat (material/temperature.hpp).
+  std::shared_ptr<const TemperatureModel> temperature;
 
   bool has_strength() const { return strength != nullptr; }
+  // T [K] of a state; NaN for a material without a specific heat.
+  double temperature_of(double density, double internal_energy) const {
+    return temperature ? temperature->temperature(density, internal_energy)
+                       : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 using MaterialTable = std::vector<Material>;

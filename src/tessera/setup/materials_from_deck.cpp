@@ -86,6 +86,25 @@ void read_strength(TableReader& table, Material& material) {
   table.reject_unknown_keys();
 }
 
+// specific_heat and room_temperature: the material then has a temperature
+// (material/temperature.hpp).
+void read_temperature(TableReader& table, Material& material) {
+  const bool ideal_gas = !(material.eos->reference_density() > 0.0);
+  if (!table.has("specific_heat")) {
+    if (table.has("room_temperature"))
+      table.fail("room_temperature", "needs specific_heat too (J/kg/K): a temperature is "
+                                     "T_room + (thermal energy) / c_v");
+    return;
+  }
+  const double specific_heat = table.require_number("specific_heat", Range::greater_than(0));
+  if (ideal_gas && table.has("room_temperature"))
+    table.fail("room_temperature", "does not apply to an ideal gas, whose internal energy is all "
+                                   "thermal (T = e / c_v): remove the key");
+  const double room_temperature = table.get_number("room_temperature", 293.15, Range::greater_than(0));
+  material.temperature =
+      std::make_shared<TemperatureModel>(*material.eos, specific_heat, room_temperature);
+}
+
 Material read_material(TableReader& table, std::string name) {
   Material material;
   material.name = std::move(name);
@@ -100,6 +119,7 @@ Material read_material(TableReader& table, std::string name) {
   else
     read_osborne(table, material);
   if (auto strength = table.get_table("strength")) read_strength(*strength, material);
+  read_temperature(table, material);
   table.reject_unknown_keys();
   return material;
 }
