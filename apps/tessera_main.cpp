@@ -33,6 +33,27 @@ constexpr int kExitInput = 2;
 constexpr int kExitPhysics = 3;
 constexpr int kExitSignalBase = 128;
 
+// A word as a POSIX shell reads it back: in single quotes unless it is plainly safe.
+std::string shell_quoted(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_-+=./:,@%") == std::string::npos;
+  if (plain) return word;
+  std::string quoted = "'";
+  for (const char c : word) quoted += c == '\'' ? std::string("'\"'\"'") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The command that continues a stopped run: the same deck, output directory and overrides.
+std::string continue_command(const std::string& deck, const fs::path& directory,
+                             const std::vector<std::string>& sets, bool quiet,
+                             const fs::path& checkpoint) {
+  std::string command = "tessera run " + shell_quoted(deck) + " -o " + shell_quoted(directory.string());
+  for (const std::string& set : sets) command += " --set " + shell_quoted(set);
+  if (quiet) command += " --quiet";
+  return command + " --restart " + shell_quoted(checkpoint.string());
+}
+
 int run_command(const std::string& deck, const std::string& output,
                 const std::vector<std::string>& sets, RunOptions options) {
   const Problem problem = load_deck(deck, sets);
@@ -42,9 +63,9 @@ int run_command(const std::string& deck, const std::string& output,
   const fs::path checkpoint = directory / "checkpoint.h5";
   if (s.stop_signal != 0) {
     std::cerr << fmt::format(
-        "tessera: stopped by signal {} at step {}, t = {:.6g} s; continue with\n"
-        "  tessera run {} --restart {}\n",
-        s.stop_signal, s.steps, s.time, deck, checkpoint.string());
+        "tessera: stopped by signal {} at step {}, t = {:.6g} s; continue with\n  {}\n",
+        s.stop_signal, s.steps, s.time,
+        continue_command(deck, directory, sets, options.quiet, checkpoint));
     return kExitSignalBase + s.stop_signal;
   }
   std::cout << fmt::format(

@@ -194,7 +194,12 @@ TEST(Cli, SigtermWritesCheckpointAndExits143) {
   const int raw = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 143) << slurp(out.string() + ".err");
-  EXPECT_NE(slurp(out.string() + ".err").find("--restart"), std::string::npos);
+  // The command that continues it: the same deck, directory and overrides, whole.
+  const std::string err = slurp(out.string() + ".err");
+  const std::string expected = "tessera run " + kSod + " -o " + out.string() +
+                               " --set run.end_time=100 --quiet --restart " +
+                               (out / "checkpoint.h5").string();
+  EXPECT_NE(err.find(expected), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(out / "checkpoint.h5"));
   EXPECT_TRUE(fs::exists(out / "stopped_snapshot.h5"));
 }

@@ -3,6 +3,8 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +24,7 @@
 #include "tessera/io/history.hpp"
 #include "tessera/io/png_render.hpp"
 #include "tessera/io/snapshot.hpp"
+#include "tessera/strength/strength_model.hpp"
 
 // Fontconfig (under Cairo's text) keeps caches it never frees; LeakSanitizer, in the sanitizer
 // build, would otherwise report them when the test binary exits.
@@ -302,7 +305,37 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
     EXPECT_TRUE(dataset.starts_with('/')) << dataset;
     ++references;
   }
-  EXPECT_EQ(references, 2u * 19u);  // topology, geometry, 16 scalars, velocity
+  EXPECT_EQ(references, 2u * 20u);  // topology, geometry, 17 scalars, velocity
+}
+
+// The CSV names the deviator as snapshots and probes do, and gives the yield ratio: 1 for a
+// deviator on the paper's yield surface (eq. 16), s = (s, s, 0) with 2 s^2 = (2/3) Y^2, NaN in
+// the void; von_mises, which counts s_zz = -2 s, reads sqrt(3) Y there.
+TEST_F(IoTest, CsvNamesTheDeviatorAsSnapshotsDoAndGivesTheYieldRatio) {
+  constexpr double kYield = 3.0e8;
+  MaterialTable materials = two_materials();
+  materials[0].strength = std::make_shared<ElasticPerfectlyPlastic>(2.76e10, kYield);
+  Particles p = two_particles();
+  p.deviatoric_xx[0] = kYield / std::sqrt(3.0);
+  p.deviatoric_yy[0] = kYield / std::sqrt(3.0);
+  p.deviatoric_xy[0] = 0.0;
+  const fs::path snapshot = dir_ / "yielding.h5";
+  write_snapshot(snapshot, p, two_square_mesh(), materials, 0.1, 3);
+  const fs::path path = dir_ / "yielding.csv";
+  export_particles_csv(read_snapshot(snapshot), path);
+  const auto lines = split(read_text(path), '\n');
+  const auto header = split(lines[0], ',');
+  EXPECT_EQ(std::count(header.begin(), header.end(), "s_xx"), 0);
+  auto value = [&](std::size_t row, const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name;
+    return std::strtod(split(lines[row], ',')[static_cast<std::size_t>(at - header.begin())].c_str(), nullptr);
+  };
+  EXPECT_EQ(value(1, "deviatoric_xx"), p.deviatoric_xx[0]);
+  EXPECT_NEAR(value(1, "yield_ratio"), 1.0, 1e-12);
+  EXPECT_NEAR(value(1, "von_mises"), std::sqrt(3.0) * kYield, 1e-6 * kYield);
+  EXPECT_TRUE(std::isnan(value(2, "yield_ratio")));
+  EXPECT_TRUE(std::isnan(value(1, "temperature")));  // no specific heat
 }
 
 TEST_F(IoTest, CsvExportHasHeaderAndOneRowPerParticle) {

@@ -1,6 +1,7 @@
 #include "tessera/io/snapshot.hpp"
 
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 #include <limits>
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 using namespace hdf5;
 
 constexpr const char* snapshot_format = "tessera-snapshot";
-constexpr int snapshot_format_version = 3;  // 2: particle ids; 3: temperature
+constexpr int snapshot_format_version = 4;  // 2: particle ids; 3: temperature; 4: yield_ratio
 constexpr int xdmf_polygon = 3;  // XDMF cell type id of a polygon in a Mixed topology
 
 template <class T>
@@ -84,6 +85,17 @@ void write_snapshot_file(const fs::path& path, const Particles& p, const Mesh& m
   for (std::size_t i = 0; i < p.size(); ++i)
     temperature[i] = materials[p.material[i]].temperature_of(p.density[i], p.internal_energy[i]);
   write_field(file, "temperature", temperature);
+  // The yield criterion in use over the flow stress: 1 on yield (NaN without strength).
+  std::vector<double> yield_ratio(p.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Material& m = materials[p.material[i]];
+    if (p.is_void[i] || !m.has_strength()) continue;
+    const double y = m.strength->yield_stress(
+        {p.density[i], p.pressure[i], p.internal_energy[i], p.plastic_strain[i]});
+    yield_ratio[i] = std::sqrt(1.5 * deviator_norm_squared(m.yield_criterion, p.deviatoric_xx[i],
+                                                           p.deviatoric_yy[i], p.deviatoric_xy[i])) / y;
+  }
+  write_field(file, "yield_ratio", yield_ratio);
   // Derived for viewing: total stress sigma = -p I + s (eq. 3) and the von Mises stress.
   std::vector<double> stress_xx(p.size()), stress_yy(p.size()), von_mises(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -130,8 +142,9 @@ SnapshotData read_snapshot_file(hid_t file) {
     values = read_field<Element>(file, name, n);
   });
   data.volume_error = read_field<double>(file, "volume_error", n);
-  data.temperature = version < 3 ? std::vector<double>(n, std::numeric_limits<double>::quiet_NaN())
-                                 : read_field<double>(file, "temperature", n);
+  const std::vector<double> none(n, std::numeric_limits<double>::quiet_NaN());
+  data.temperature = version < 3 ? none : read_field<double>(file, "temperature", n);
+  data.yield_ratio = version < 4 ? none : read_field<double>(file, "yield_ratio", n);
   data.material_names = read_strings(file, "/materials/names");
   data.cells = cell_polygons_from_mixed_topology(read_flattened<double>(file, "/mesh/vertices"),
                                                 read_flattened<int>(file, "/mesh/topology"), n);
@@ -149,7 +162,7 @@ struct XdmfScalar {
 constexpr XdmfScalar xdmf_scalars[] = {
     {"density", "Float", 8},       {"pressure", "Float", 8},     {"internal_energy", "Float", 8},
     {"sound_speed", "Float", 8},   {"plastic_strain", "Float", 8}, {"volume_error", "Float", 8},
-    {"temperature", "Float", 8},
+    {"temperature", "Float", 8},   {"yield_ratio", "Float", 8},
     {"deviatoric_xx", "Float", 8}, {"deviatoric_yy", "Float", 8}, {"deviatoric_xy", "Float", 8},
     {"stress_xx", "Float", 8},     {"stress_yy", "Float", 8},     {"von_mises", "Float", 8},
     {"id", "Int", 8},              {"material", "Int", 4},       {"is_void", "UChar", 1}};

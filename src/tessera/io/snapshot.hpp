@@ -30,6 +30,7 @@ struct SnapshotData {
   Particles particles;
   std::vector<double> volume_error;  // eq. (46), per particle
   std::vector<double> temperature;   // [K], NaN where the material has no specific heat
+  std::vector<double> yield_ratio;   // the yield criterion over the flow stress, NaN without strength
   std::vector<std::string> material_names;
   CellPolygons cells;  // the Voronoi polygons, from /mesh
 };
