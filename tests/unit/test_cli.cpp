@@ -176,6 +176,18 @@ TEST(Cli, RestartWithOutflowAndPeriodicSidesContinuesBitForBit) {
   EXPECT_NE(history.find("mass_out_x_max"), std::string::npos);
 }
 
+// A checkpoint continued with a different problem (here a finer lattice) is refused with a
+// message; changing only the end time is a continuation (the bit-for-bit tests above).
+TEST(Cli, RestartWithADifferentProblemIsStatusTwo) {
+  const fs::path out = scratch("other_problem");
+  Result r = tessera("run " + kSod + " --quiet --set run.end_time=0.002 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = tessera("run " + kSod + " --quiet --set run.end_time=0.004 --set region[1].spacing=0.0025 -o " +
+              out.string() + " --restart " + (out / "checkpoint.h5").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("was written by a run of a different problem"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RestartFromAFileThatIsNotACheckpointIsStatusTwo) {
   const fs::path out = scratch("not_checkpoint");
   const Result r = tessera("run " + kSod + " -o " + out.string() + " --restart " + kSod);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -20,7 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace hdf5;
 
-constexpr int kCheckpointVersion = 2;  // 2: particle ids, the ghost map, the boundary flow
+// 2: particle ids, the ghost map, the boundary flow; 3: the problem's fingerprint
+constexpr int kCheckpointVersion = 3;
 
 template <class Owner, class T>
 using Column = std::pair<const char*, std::vector<T> Owner::*>;
@@ -129,6 +131,9 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_attribute(output, "initial_mass", o.initial_mass);
   write_attribute(output, "initial_total_energy", o.initial_total_energy);
   write_attribute(output, "largest_surface_volume_error", o.largest_surface_volume_error);
+  long fingerprint = 0;  // stored bit for bit in a signed 64-bit attribute
+  std::memcpy(&fingerprint, &o.problem_fingerprint, sizeof fingerprint);
+  write_attribute(output, "problem_fingerprint", fingerprint);
   using Snapshot = OutputProgress::Snapshot;
   write_vector(file, "/output/snapshot_time", column_of<double>(o.snapshots, &Snapshot::time));
   write_vector(file, "/output/snapshot_step", column_of<long>(o.snapshots, &Snapshot::step));
@@ -194,6 +199,8 @@ Checkpoint read_file(hid_t file) {
   o.initial_mass = read_attribute<double>(output, "initial_mass");
   o.initial_total_energy = read_attribute<double>(output, "initial_total_energy");
   o.largest_surface_volume_error = read_attribute<double>(output, "largest_surface_volume_error");
+  const long fingerprint = read_attribute<long>(output, "problem_fingerprint");
+  std::memcpy(&o.problem_fingerprint, &fingerprint, sizeof fingerprint);
   const auto times = read_vector<double>(file, "/output/snapshot_time");
   const auto steps = read_vector<long>(file, "/output/snapshot_step", times.size());
   const auto cells = read_vector<long>(file, "/output/snapshot_cells", times.size());

@@ -2,7 +2,7 @@
 // Checkpoints: one HDF5 file holding everything a run needs to continue bit for bit, the
 // simulation's state (particles, the convected mesh, counters) and the output schedule.
 //
-// File layout (attribute tessera_checkpoint = format version 2):
+// File layout (attribute tessera_checkpoint = format version 3):
 //   /                 attributes time, last_dt, plastic_work, steps, rebuilds,
 //                     steps_since_rebuild, void_removed, void_added, outflow_removed
 //   /boundary_flow/<name> mass, momentum_x, momentum_y, energy: 4 each, by side
@@ -11,7 +11,8 @@
 //   /points/x, y      particle and ghost positions
 //   /output           attributes snapshots_written, next_history, next_snapshot,
 //                     next_checkpoint, history_bytes, probe_bytes, initial_mass,
-//                     initial_total_energy, largest_surface_volume_error; datasets snapshot_time,
+//                     initial_total_energy, largest_surface_volume_error, problem_fingerprint;
+//                     datasets snapshot_time,
 //                     snapshot_step, snapshot_cells, snapshot_vertices, snapshot_topology
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +40,7 @@ struct OutputProgress {
   // For the end-of-run summary: the totals at t = 0 and the largest surface volumetric error
   // of any history row so far.
   double initial_mass = 0.0, initial_total_energy = 0.0;
+  std::uint64_t problem_fingerprint = 0;  // of the problem the run began (run/problem_fingerprint.hpp)
   double largest_surface_volume_error = 0.0;
 };
 

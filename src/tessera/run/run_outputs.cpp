@@ -11,6 +11,7 @@
 #include "tessera/diagnostics/totals.hpp"
 #include "tessera/diagnostics/volume_error.hpp"
 #include "tessera/io/png_render.hpp"
+#include "tessera/run/problem_fingerprint.hpp"
 
 namespace tessera {
 
@@ -60,6 +61,7 @@ RunOutputs::RunOutputs(const Problem& problem, HistoryColumns columns, fs::path 
       probes_(directory_ / "probes.csv", problem.output.probes, problem.particles,
               restart ? std::optional(restart->probe_bytes) : std::nullopt),
       series_(directory_ / "snapshots.xdmf") {
+  if (!restart) progress_.problem_fingerprint = problem_fingerprint(problem);
   for (std::size_t k = 0; k < progress_.snapshots.size(); ++k) {
     const OutputProgress::Snapshot& s = progress_.snapshots[k];
     series_.add(SnapshotInfo{snapshot_path(directory_, k), s.time, s.step,

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
+#include "tessera/run/problem_fingerprint.hpp"
 #include "tessera/diagnostics/totals.hpp"
 #include "tessera/io/checkpoint.hpp"
 #include "tessera/io/history_columns.hpp"
@@ -107,7 +108,16 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
   create_output_directory(output_directory);
 
   std::optional<Checkpoint> restart;
-  if (options.restart) restart = read_checkpoint(*options.restart);
+  if (options.restart) {
+    restart = read_checkpoint(*options.restart);
+    if (restart->output.problem_fingerprint != problem_fingerprint(problem))
+      throw InputError(fmt::format(
+          "checkpoint '{}' was written by a run of a different problem: its domain, "
+          "boundaries, materials, inflows or initial particles differ from those of deck '{}' "
+          "with these --set overrides; continue it with the deck and overrides it began with "
+          "(only the end time, CFL number, output intervals and the like may change)",
+          options.restart->string(), problem.name));
+  }
   std::unique_ptr<Simulation> simulation = start_simulation(problem, restart);
   Simulation& sim = *simulation;
   const long first_step = sim.step_count();

@@ -131,12 +131,16 @@ VoidControl read_void(TableReader table) {
   return control;
 }
 
-OutputControl read_output(TableReader output) {
+// A rolling checkpoint by default: ten per run, each replacing the last, so that a failed or
+// killed run has a recent state to continue from.
+constexpr double kDefaultCheckpointsPerRun = 10.0;
+
+OutputControl read_output(TableReader output, double end_time) {
   OutputControl control;
   control.history_interval = output.get_number("history_interval", 0.0, Range::at_least(0));
   control.snapshot_interval = output.get_number("snapshot_interval", 0.0, Range::at_least(0));
-  control.checkpoint_interval =
-      output.get_number("checkpoint_interval", 0.0, Range::at_least(0));
+  control.checkpoint_interval = output.get_number(
+      "checkpoint_interval", end_time / kDefaultCheckpointsPerRun, Range::at_least(0));
   output.reject_unknown_keys();
   return control;
 }
@@ -159,7 +163,10 @@ Problem load_deck(const std::filesystem::path& deck, const std::vector<std::stri
   problem.run.inflow = read_inflows(root, problem.materials, problem.domain);
   // [void] is optional: the kinematic void needs no settings (docs/decks.md).
   if (auto void_table = root.get_table("void")) problem.run.void_control = read_void(*void_table);
-  if (auto output = root.get_table("output")) problem.output = read_output(*output);
+  if (auto output = root.get_table("output"))
+    problem.output = read_output(*output, problem.run.end_time);
+  else
+    problem.output.checkpoint_interval = problem.run.end_time / kDefaultCheckpointsPerRun;
   problem.output.probes = read_probes(root, document, source, problem.domain);
   root.reject_unknown_keys();
 
