@@ -3,12 +3,16 @@
 // masses, and the radial initial velocity of eq. (55).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
 
+#include <fmt/format.h>
+
+#include "tessera/core/error.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
 #include "tessera/setup/deck.hpp"
 #include "tessera/setup/regions.hpp"
@@ -184,6 +188,73 @@ velocity_radial = {u0 = -417.1, r0 = 0.08, centre = [0.0, 0.0]}
 )";
 
 constexpr double kInnerRadius = 0.08, kOuterRadius = 0.1, kRingWidth = 0.001;
+
+// The paper's round projectile (section 4.4): a 10 mm disc of rings as one region. At
+// spacing R/38, ring i holds about 2 pi (i + 1/2) points: pi 38^2 = 4,536 in all, the paper's
+// 4,505 within 1 %; the points of every ring are about one spacing apart, and the lattice
+// cells add up to the disc's area, so its mass is density x pi R^2.
+TEST(ConcentricLattice, OneRegionFillsTheRoundProjectile) {
+  constexpr double kRadius = 0.005, kSpacing = kRadius / 38.0;
+  const Problem problem = load_text("disc", fmt::format(R"([run]
+end_time = 1e-6
+[domain]
+x_min = -0.006
+x_max = 0.006
+y_min = -0.006
+y_max = 0.006
+[[material]]
+name = "steel"
+library = "steel"
+[[region]]
+material = "steel"
+shape = "circle"
+centre = [0.0, 0.0]
+radius = {}
+lattice = "concentric"
+spacing = {}
+density = 7900.0
+pressure = 0.0
+)", kRadius, kSpacing));
+  const Particles& p = problem.particles;
+  EXPECT_NEAR(static_cast<double>(p.size()), kPi * 38.0 * 38.0, 0.005 * kPi * 38.0 * 38.0);
+  EXPECT_NEAR(static_cast<double>(p.size()), 4505.0, 0.01 * 4505.0);
+  EXPECT_NEAR(total_mass(problem, 0), 7900.0 * kPi * kRadius * kRadius, 1e-12 * 7900.0 * kPi * kRadius * kRadius);
+  // Neighbours along a ring: every point's nearest neighbour lies 0.7-1.3 spacings away.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double nearest = 1e300;
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (j != i) nearest = std::min(nearest, std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]));
+    EXPECT_GT(nearest, 0.7 * kSpacing) << i;
+    EXPECT_LT(nearest, 1.3 * kSpacing) << i;
+  }
+}
+
+TEST(ConcentricLattice, NeedsARoundShape) {
+  EXPECT_THROW(load_text("square_rings", R"([run]
+end_time = 1e-6
+[domain]
+x_min = 0.0
+x_max = 1.0
+y_min = 0.0
+y_max = 1.0
+[[material]]
+name = "gas"
+eos = "ideal_gas"
+gamma = 1.4
+[[region]]
+material = "gas"
+shape = "rectangle"
+x_min = 0.0
+x_max = 1.0
+y_min = 0.0
+y_max = 1.0
+lattice = "concentric"
+spacing = 0.1
+density = 1.0
+pressure = 1.0
+)"),
+               InputError);
+}
 
 TEST(RingLattice, ShellHasTwentyRingsOf256AndTheAnnulusMass) {
   const Problem problem = load_text("shell", kShellDeck);

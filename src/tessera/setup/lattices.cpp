@@ -102,4 +102,30 @@ LatticeFill ring_lattice_points(const Annulus& annulus, const RingLattice& rings
   return fill;
 }
 
+LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing,
+                                      const BoundingBox& window) {
+  const double thickness = annulus.outer_radius - annulus.inner_radius;
+  const int n_rings = std::max(1, static_cast<int>(std::lround(thickness / spacing)));
+  const double ring_width = thickness / n_rings;
+  LatticeFill fill;
+  for (int i = 0; i < n_rings; ++i) {
+    const double inner = annulus.inner_radius + i * ring_width;
+    const double outer = inner + ring_width;
+    const double radius = 0.5 * (inner + outer);
+    const long n = std::max(3L, std::lround(2.0 * std::numbers::pi * radius / spacing));
+    const double angular_step = 2.0 * std::numbers::pi / static_cast<double>(n);
+    const double cell_area = std::numbers::pi * (outer * outer - inner * inner) / static_cast<double>(n);
+    const double rotation = 0.5 * (i % 2);
+    for (long j = 0; j < n; ++j) {
+      const double angle = (static_cast<double>(j) + rotation) * angular_step;
+      const double x = annulus.centre_x + radius * std::cos(angle);
+      const double y = annulus.centre_y + radius * std::sin(angle);
+      if (!inside(window, x, y)) continue;
+      fill.points.push_back({x, y});
+      fill.cell_area.push_back(cell_area);
+    }
+  }
+  return fill;
+}
+
 }  // namespace tessera

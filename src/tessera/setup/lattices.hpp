@@ -7,7 +7,7 @@
 
 namespace tessera {
 
-enum class Lattice { square, hexagonal, rings };
+enum class Lattice { square, hexagonal, rings, concentric };
 
 // Area of the lattice's unit cell for spacing h: h^2 (square), sqrt(3)/2 h^2 (hexagonal).
 double lattice_cell_area(Lattice lattice, double spacing);
@@ -53,5 +53,15 @@ LatticeFill graded_lattice_points(double spacing, const GradedSpacing& grading,
                                   const BoundingBox& box, const BoundingBox& window);
 LatticeFill ring_lattice_points(const Annulus& annulus, const RingLattice& rings,
                                 const BoundingBox& window);
+
+// Concentric rings filling a disc or an annulus at spacing h, the paper's round projectiles
+// (section 4.4: 4,505 particles in one disc): rings of width h from the inner radius R0
+// outward (as many as fit, the last widened or narrowed to end at R1: round((R1 - R0)/h)
+// rings), ring i at the mid-radius r_i holding n_i = max(3, round(2 pi r_i / h)) points, so
+// that the points are about h apart along every ring (on a disc, n_i ~ 2 pi (i + 1/2)); odd
+// rings are turned by half their angular step. Each point's lattice cell is its share of its
+// ring's area.
+LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing,
+                                      const BoundingBox& window);
 
 }  // namespace tessera

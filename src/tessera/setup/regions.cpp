@@ -18,6 +18,15 @@ double uniform_signed(std::mt19937_64& generator) {
 LatticeFill region_lattice(const RegionGeometry& region, const BoundingBox& window) {
   if (region.lattice == Lattice::rings)
     return ring_lattice_points(std::get<Annulus>(region.shape), region.rings, window);
+  if (region.lattice == Lattice::concentric) {
+    // A circle is the annulus from radius 0.
+    const Annulus annulus = std::holds_alternative<Annulus>(region.shape)
+                                ? std::get<Annulus>(region.shape)
+                                : Annulus{std::get<Circle>(region.shape).centre_x,
+                                          std::get<Circle>(region.shape).centre_y, 0.0,
+                                          std::get<Circle>(region.shape).radius};
+    return concentric_lattice_points(annulus, region.spacing, window);
+  }
   const BoundingBox box = bounding_box(region.shape);
   if (region.lattice == Lattice::square && region.grading.growth != 1.0)
     return graded_lattice_points(region.spacing, region.grading, box, window);

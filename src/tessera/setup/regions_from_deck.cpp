@@ -15,7 +15,7 @@ namespace tessera {
 namespace {
 
 constexpr std::array<std::string_view, 4> kShapes = {"rectangle", "circle", "annulus", "polygon"};
-constexpr std::array<std::string_view, 3> kLattices = {"square", "hexagonal", "rings"};
+constexpr std::array<std::string_view, 4> kLattices = {"square", "hexagonal", "rings", "concentric"};
 constexpr std::array<std::string_view, 4> kEdges = {"x_min", "x_max", "y_min", "y_max"};
 constexpr double kMaxJitter = 0.4;  // keeps every jittered point inside its lattice cell
 constexpr double kMaxSpacingGrowth = 2.0;
@@ -67,6 +67,7 @@ Shape read_shape(TableReader& region) {
 
 Lattice lattice_of(const std::string& name) {
   if (name == "hexagonal") return Lattice::hexagonal;
+  if (name == "concentric") return Lattice::concentric;
   return name == "rings" ? Lattice::rings : Lattice::square;
 }
 
@@ -113,10 +114,14 @@ RegionGeometry read_geometry(TableReader& region, const Domain& domain) {
   RegionGeometry geometry;
   geometry.shape = read_shape(region);
   geometry.lattice = lattice_of(region.get_string_choice("lattice", "square", kLattices));
-  if (geometry.lattice == Lattice::rings)
+  if (geometry.lattice == Lattice::rings) {
     read_rings(region, geometry);
-  else
+  } else {
     geometry.spacing = region.require_number("spacing", Range::greater_than(0));
+    if (geometry.lattice == Lattice::concentric && !std::holds_alternative<Circle>(geometry.shape) &&
+        !std::holds_alternative<Annulus>(geometry.shape))
+      region.fail("lattice", "'concentric' fills a shape = 'circle' or 'annulus' with rings");
+  }
   read_grading(region, geometry);
   geometry.jitter = region.get_number("jitter", 0.0, Range::closed(0, kMaxJitter));
 
