@@ -1,12 +1,17 @@
 // Kernel benchmarks, 76,800 particles (the paper's Table VI size): the mesh rebuild per
 // particle next to a bare CGAL Delaunay insertion of the same points, the hydro and the
-// deviatoric operators per particle-step, and particle-steps per second of the Sod deck.
+// deviatoric operators per particle-step, particle-steps per second of the Sod deck, and the
+// low-velocity impact's step phase by phase.
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "tessera/eos/ideal_gas.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
@@ -138,6 +143,43 @@ void BM_SodDeckSteps(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SodDeckSteps)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// The paper's low-velocity impact (examples/lv_impact.toml) at Table VI's 19,200 (Arg 120,
+// N_recon 3) or 76,800 particles (Arg 240, N_recon 8), 60 steps from the start: particle-steps
+// per second and each phase's share of the step (solver/step_timings.hpp) as counters, in
+// milliseconds per step. OMP_NUM_THREADS sets the threads.
+void BM_LowVelocityImpactPhases(benchmark::State& state) {
+  const int nx = static_cast<int>(state.range(0));
+  const double h = 0.030 / nx;
+  const int rebuild_every = nx >= 240 ? 8 : 3;
+  std::vector<std::string> overrides = {fmt::format("run.mesh_rebuild_every={}", rebuild_every)};
+  for (int r = 0; r < 3; ++r) overrides.push_back(fmt::format("region[{}].spacing={}", r, h));
+  const Problem problem = load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
+  constexpr int kSteps = 60;
+  StepTimings phases;
+  long particle_steps = 0;
+  for (auto _ : state) {
+    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+    for (int k = 0; k < kSteps; ++k) sim.step(1e30);
+    phases = sim.timings();
+    particle_steps += static_cast<long>(kSteps * sim.particles().size());
+  }
+  state.counters["particles"] = static_cast<double>(problem.particles.size());
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
+  // Of the (last) run, milliseconds per step.
+  const double last = 1e3 / kSteps;
+  state.counters["ms_timestep"] = last * phases.timestep;
+  state.counters["ms_coupling"] = last * phases.coupling;
+  state.counters["ms_hydro"] = last * phases.hydro;
+  state.counters["ms_deviatoric"] = last * phases.deviatoric;
+  state.counters["ms_eos"] = last * phases.thermodynamics;
+  state.counters["ms_motion"] = last * phases.motion;
+  state.counters["ms_boundaries"] = last * phases.boundaries;
+  state.counters["ms_mesh_motion"] = last * phases.mesh_motion;
+  state.counters["ms_mesh_rebuild"] = last * phases.mesh_rebuild;
+}
+BENCHMARK(BM_LowVelocityImpactPhases)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

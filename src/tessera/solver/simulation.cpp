@@ -169,6 +169,7 @@ std::string Simulation::step_limiting_material() const {
 }
 
 double Simulation::step(double max_dt) {
+  PhaseClock clock;
   update_signal_speed();
   double dt = stable_timestep();
   if (steps_ == 0 && run_.dt_initial > 0.0) dt = std::min(dt, run_.dt_initial);
@@ -179,13 +180,17 @@ double Simulation::step(double max_dt) {
                                    steps_, time_));
   old_u_ = particles_.u;
   old_v_ = particles_.v;
+  clock.lap(timings_.timestep);
   try {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces);
+    clock.lap(timings_.coupling);
     hydro_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_, particles_);
     boundary_flow_.add_pressure_fluxes(dt, mesh_, *coordinates_, particles_,
                                        hydro_.face_pressure(), hydro_.face_velocity());
+    clock.lap(timings_.hydro);
     generator_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
                        old_u_, old_v_, face_u_, face_v_);
+    clock.lap(timings_.motion);
     if (any_strength_) {
       deviatoric_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_,
                         hydro_.face_velocity(), hydro_.face_parted(), particles_);
@@ -193,11 +198,13 @@ double Simulation::step(double max_dt) {
                                          deviatoric_.face_traction_x(),
                                          deviatoric_.face_traction_y(), deviatoric_.face_power());
       plastic_work_ += deviatoric_.plastic_work();
+      clock.lap(timings_.deviatoric);
     }
   } catch (const PhysicsError& e) {
     throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_ + 1, time_ + dt, e.what()));
   }
   update_equation_of_state(particles_, materials_);
+  clock.lap(timings_.thermodynamics);
   if (run_.void_control.motion == VoidMotion::kinematic)
     kinematic_void_.update_velocities(dt, mesh_, points_, *coordinates_, run_.inflow, particles_);
   move_particles(dt);
@@ -205,6 +212,7 @@ double Simulation::step(double max_dt) {
   last_dt_ = dt;
   ++steps_;
   check_state();
+  clock.lap(timings_.motion);
   // The mesh of the next level: convect the vertices, or rebuild (always after new inflow
   // layers, section 4.4, and after particles left through an outflow).
   const std::size_t left = outflow_.remove_particles_at_sides(mesh_, particles_, boundary_flow_);
@@ -217,6 +225,7 @@ double Simulation::step(double max_dt) {
   const bool outflow_removed = left > 0;
   const bool inflow_added = inflow_.add_layers(particles_, materials_, &boundary_flow_) > 0;
   ++steps_since_rebuild_;
+  clock.lap(timings_.boundaries);
   bool rebuild = outflow_removed || inflow_added || steps_since_rebuild_ >= run_.mesh_rebuild_every;
   if (!rebuild) {
     update_point_positions(particles_, mesh_, points_);
@@ -229,6 +238,7 @@ double Simulation::step(double max_dt) {
               (has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
                                                     run_.void_control, particles_));
   }
+  clock.lap(timings_.mesh_motion);
   if (rebuild) {
     try {
       rebuild_mesh();
@@ -244,6 +254,7 @@ double Simulation::step(double max_dt) {
     } catch (const PhysicsError& e) {
       throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_, time_, e.what()));
     }
+    clock.lap(timings_.mesh_rebuild);
   }
   return dt;
 }

@@ -27,6 +27,7 @@
 #include "tessera/solver/outflow_sides.hpp"
 #include "tessera/solver/run_control.hpp"
 #include "tessera/solver/simulation_state.hpp"
+#include "tessera/solver/step_timings.hpp"
 #include "tessera/solver/void_motion.hpp"
 #include "tessera/solver/void_population.hpp"
 
@@ -77,6 +78,8 @@ class Simulation {
   const Domain& domain() const { return domain_; }
   const RunControl& run_control() const { return run_; }
   const Coordinates& coordinates() const { return *coordinates_; }
+  // Wall time per phase of step() since this simulation was made (solver/step_timings.hpp).
+  const StepTimings& timings() const { return timings_; }
 
  private:
   void rebuild_mesh();
@@ -118,6 +121,7 @@ class Simulation {
   long void_removed_ = 0, void_added_ = 0;
   long outflow_removed_ = 0;
   BoundaryFlow boundary_flow_;
+  StepTimings timings_;
 };
 
 }  // namespace tessera
