@@ -517,6 +517,12 @@ std::vector<BrokenDeck> broken_decks() {
        good_deck_with("cfl = 0.4", "max_steps = 0"),
        {},
        {":3:", "run.max_steps = 0", "must be >= 1"}},
+      {"thermal_softening_without_a_temperature",
+       good_deck_with("gamma = 1.4", "gamma = 1.4\n[material.strength]\nmodel = \"johnson_cook\"\n"
+                                     "shear_modulus = 1e9\nyield_stress = 1e6\n"
+                                     "thermal_softening_exponent = 1.0\nmelt_temperature = 900.0"),
+       {},
+       {":20:", "material[0].strength.thermal_softening_exponent", "give the material specific_heat"}},
       {"room_temperature_without_specific_heat",
        good_deck_with("gamma = 1.4", "gamma = 1.4\nroom_temperature = 300.0"),
        {},

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "tessera/eos/stiffened_gas.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
 #include "tessera/solver/cell_coupling.hpp"
 #include "tessera/solver/deviatoric_operator.hpp"
+#include "tessera/strength/johnson_cook.hpp"
 #include "tessera/strength/stress_rotation.hpp"
 #include "tessera/strength/yield_criterion.hpp"
 
@@ -160,6 +162,35 @@ TEST(DeviatoricOperator, StressOfARigidlyRotatingBlockRotatesAsATensor) {
     }
     EXPECT_GT(check_turned(0.25 * M_PI * half), 250);  // an eighth, then a quarter turn
   }
+}
+
+// Johnson-Cook, Y = (A + B eps^n)(1 + C ln(epsdot*))(1 - T*^m), by hand with OFHC copper's
+// constants of Johnson & Cook (1983): A = 90 MPa, B = 292 MPa, n = 0.31, C = 0.025, m = 1.09,
+// T_room 294 K, T_melt 1356 K.
+TEST(JohnsonCookModel, FlowStressFollowsTheThreeFactors) {
+  JohnsonCookParameters p;
+  p.shear_modulus = 4.6e10;
+  p.yield_stress = 9.0e7;
+  p.hardening_modulus = 2.92e8;
+  p.hardening_exponent = 0.31;
+  p.strain_rate_coefficient = 0.025;
+  p.reference_strain_rate = 1.0;
+  p.thermal_softening = true;
+  p.thermal_softening_exponent = 1.09;
+  p.room_temperature = 294.0;
+  p.melt_temperature = 1356.0;
+  const JohnsonCook copper(p);
+  auto y = [&](double eps, double rate, double t) {
+    return copper.yield_stress({8960.0, 0.0, 0.0, eps, rate, t});
+  };
+  EXPECT_DOUBLE_EQ(y(0.0, 0.0, 294.0), 9.0e7);                       // A, quasi-static, cold
+  EXPECT_NEAR(y(0.5, 0.5, 294.0), 9.0e7 + 2.92e8 * std::pow(0.5, 0.31), 1.0);  // rates below epsdot_0 do not soften
+  EXPECT_NEAR(y(0.0, 1e4, 294.0), 9.0e7 * (1.0 + 0.025 * std::log(1e4)), 1.0);
+  const double t_star = (800.0 - 294.0) / (1356.0 - 294.0);
+  EXPECT_NEAR(y(0.0, 0.0, 800.0), 9.0e7 * (1.0 - std::pow(t_star, 1.09)), 1.0);
+  EXPECT_EQ(y(0.2, 1e3, 1400.0), 0.0);                               // molten
+  EXPECT_DOUBLE_EQ(y(0.0, 0.0, std::numeric_limits<double>::quiet_NaN()), 9.0e7);  // no temperature
+  EXPECT_EQ(copper.shear_modulus({}), 4.6e10);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "tessera/eos/mie_gruneisen.hpp"
 #include "tessera/eos/osborne.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
+#include "tessera/strength/johnson_cook.hpp"
 
 namespace tessera {
 
@@ -18,7 +19,8 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kEquationsOfState = {"ideal_gas", "stiffened_gas",
                                                                "mie_gruneisen", "osborne"};
-constexpr std::array<std::string_view, 1> kStrengthModels = {"elastic_perfectly_plastic"};
+constexpr std::array<std::string_view, 2> kStrengthModels = {"elastic_perfectly_plastic",
+                                                             "johnson_cook"};
 constexpr std::array<std::string_view, 2> kYieldCriteria = {"paper", "plane_strain_von_mises"};
 constexpr double kNoTensionLimit = -std::numeric_limits<double>::infinity();
 
@@ -75,14 +77,44 @@ void read_osborne(TableReader& table, Material& material) {
 }
 
 // [material.strength]: the elastic-perfectly plastic solid of section 2.2 (SI units).
+// model = "johnson_cook" (strength/johnson_cook.hpp): thermal softening needs the material's
+// temperature (specific_heat).
+std::shared_ptr<const StrengthModel> read_johnson_cook(TableReader& table, const Material& material,
+                                                       double shear_modulus, double yield_stress) {
+  JohnsonCookParameters p;
+  p.shear_modulus = shear_modulus;
+  p.yield_stress = yield_stress;
+  p.hardening_modulus = table.get_number("hardening_modulus", 0.0, Range::at_least(0));
+  p.hardening_exponent = table.get_number("hardening_exponent", 1.0, Range::greater_than(0));
+  p.strain_rate_coefficient = table.get_number("strain_rate_coefficient", 0.0, Range::at_least(0));
+  p.reference_strain_rate = table.get_number("reference_strain_rate", 1.0, Range::greater_than(0));
+  p.thermal_softening = table.has("thermal_softening_exponent");
+  if (p.thermal_softening) {
+    p.thermal_softening_exponent =
+        table.require_number("thermal_softening_exponent", Range::greater_than(0));
+    if (!material.temperature)
+      table.fail("thermal_softening_exponent",
+                 "softens with temperature, but the material has none: give the material "
+                 "specific_heat (J/kg/K) and room_temperature (K)");
+    p.room_temperature = material.temperature->room_temperature();
+    p.melt_temperature = table.require_number("melt_temperature", Range::greater_than(p.room_temperature));
+  } else if (table.has("melt_temperature")) {
+    table.fail("melt_temperature", "applies with thermal_softening_exponent (m) only");
+  }
+  return std::make_shared<JohnsonCook>(p);
+}
+
 void read_strength(TableReader& table, Material& material) {
-  table.require_string_choice("model", kStrengthModels);
+  const std::string model = table.require_string_choice("model", kStrengthModels);
   const double shear_modulus = table.require_number("shear_modulus", Range::greater_than(0));
   const double yield_stress = table.require_number("yield_stress", Range::greater_than(0));
   material.yield_criterion = table.get_string_choice("yield_criterion", "paper", kYieldCriteria) == "paper"
                                  ? YieldCriterion::paper
                                  : YieldCriterion::plane_strain_von_mises;
-  material.strength = std::make_shared<ElasticPerfectlyPlastic>(shear_modulus, yield_stress);
+  if (model == "johnson_cook")
+    material.strength = read_johnson_cook(table, material, shear_modulus, yield_stress);
+  else
+    material.strength = std::make_shared<ElasticPerfectlyPlastic>(shear_modulus, yield_stress);
   table.reject_unknown_keys();
 }
 
@@ -118,8 +150,8 @@ Material read_material(TableReader& table, std::string name) {
     read_mie_gruneisen(table, material);
   else
     read_osborne(table, material);
-  if (auto strength = table.get_table("strength")) read_strength(*strength, material);
   read_temperature(table, material);
+  if (auto strength = table.get_table("strength")) read_strength(*strength, material);
   table.reject_unknown_keys();
   return material;
 }

@@ -1,6 +1,8 @@
 #include "tessera/solver/deviatoric_operator.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <span>
 
 #include "tessera/numerics/ghost_values.hpp"
@@ -15,8 +17,22 @@ bool has_strength(const MaterialTable& materials, const Particles& particles, lo
   return !particles.is_void[i] && materials[particles.material[i]].has_strength();
 }
 
-StrengthState strength_state(const Particles& p, long i) {
-  return {p.density[i], p.pressure[i], p.internal_energy[i], p.plastic_strain[i]};
+// The equivalent (von Mises) rate of the deviatoric strain rate, sqrt(2/3 e:e), with the
+// out-of-plane rate of the geometry in the volumetric part (eq. 32).
+double equivalent_strain_rate(double u_x, double u_y, double v_x, double v_y, double volumetric) {
+  const double out_of_plane = volumetric - (u_x + v_y);  // 0 in plane strain
+  const double e_xx = u_x - volumetric / 3.0, e_yy = v_y - volumetric / 3.0;
+  const double e_zz = out_of_plane - volumetric / 3.0, e_xy = 0.5 * (u_y + v_x);
+  return std::sqrt(2.0 / 3.0 * (e_xx * e_xx + e_yy * e_yy + e_zz * e_zz + 2.0 * e_xy * e_xy));
+}
+
+// What a strength model may ask of particle i: its thermodynamic state, plastic strain, the
+// strain rate of the step and its temperature (NaN without a specific heat).
+StrengthState strength_state(const Material& material, const Particles& p, long i,
+                             double strain_rate) {
+  return {p.density[i], p.pressure[i], p.internal_energy[i], p.plastic_strain[i], strain_rate,
+          material.temperature ? material.temperature_of(p.density[i], p.internal_energy[i])
+                               : std::numeric_limits<double>::quiet_NaN()};
 }
 
 // Hooke's law for the deviator (eq. 24) over dt plus the rotation correction delta (eqs 31,
@@ -91,12 +107,13 @@ void DeviatoricOperator::predict_stress(double dt, const Coordinates& coordinate
       continue;
     }
     const Material& material = materials[particles.material[i]];
-    const StrengthState state = strength_state(particles, i);
+    const double volumetric = coordinates.volumetric_strain_rate(static_cast<int>(i), g.u_x[i], g.v_y[i]);
+    const StrengthState state = strength_state(
+        material, particles, i, equivalent_strain_rate(g.u_x[i], g.u_y[i], g.v_x[i], g.v_y[i], volumetric));
     const double mu = material.strength->shear_modulus(state);
     shear_modulus_[i] = mu;
     const double s_xx = particles.deviatoric_xx[i], s_yy = particles.deviatoric_yy[i];
     const double s_xy = particles.deviatoric_xy[i];
-    const double volumetric = coordinates.volumetric_strain_rate(static_cast<int>(i), g.u_x[i], g.v_y[i]);
     const StressIncrement d = elastic_increment(dt, mu, g.u_x[i], g.u_y[i], g.v_x[i], g.v_y[i],
                                                 volumetric, s_xx, s_yy, s_xy);
     double xx = s_xx + d.xx, yy = s_yy + d.yy, xy = s_xy + d.xy;
@@ -230,13 +247,16 @@ void DeviatoricOperator::final_stress(double dt, const Coordinates& coordinates,
     double s_xy = particles.deviatoric_xy[i];
     const double u_x = 0.5 * (a.u_x[i] + b.u_x[i]), u_y = 0.5 * (a.u_y[i] + b.u_y[i]);
     const double v_x = 0.5 * (a.v_x[i] + b.v_x[i]), v_y = 0.5 * (a.v_y[i] + b.v_y[i]);
-    const StressIncrement d = elastic_increment(
-        dt, mu, u_x, u_y, v_x, v_y, coordinates.volumetric_strain_rate(static_cast<int>(i), u_x, v_y),
-        s_xx, s_yy, s_xy);  // eq. (43)
+    const double volumetric = coordinates.volumetric_strain_rate(static_cast<int>(i), u_x, v_y);
+    const StressIncrement d =
+        elastic_increment(dt, mu, u_x, u_y, v_x, v_y, volumetric, s_xx, s_yy, s_xy);  // eq. (43)
     s_xx += d.xx;
     s_yy += d.yy;
     s_xy += d.xy;
-    const double yield = material.strength->yield_stress(strength_state(particles, i));
+    // The flow stress of the step's state (Johnson-Cook hardens with eps_p, the strain rate and
+    // softens with temperature); the plastic work below uses the same Y.
+    const double yield = material.strength->yield_stress(strength_state(
+        material, particles, i, equivalent_strain_rate(u_x, u_y, v_x, v_y, volumetric)));
     const double plastic_increment =
         radial_return(material.yield_criterion, yield, mu, s_xx, s_yy, s_xy);  // eq. (44)
     particles.deviatoric_xx[i] = s_xx;

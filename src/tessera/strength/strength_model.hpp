@@ -2,6 +2,7 @@
 // One interface for material strength (paper section 2.2). The deviatoric operator asks a model
 // for the shear modulus and the yield stress of a particle's state; models with work or rate
 // hardening (Johnson-Cook, Steinberg-Guinan) derive from it and use the fields they need.
+#include <limits>
 #include <string>
 
 namespace tessera {
@@ -11,6 +12,8 @@ struct StrengthState {
   double pressure;         // [Pa]
   double internal_energy;  // [J/kg]
   double plastic_strain;   // equivalent plastic strain [-]
+  double strain_rate = 0.0;  // equivalent (von Mises) deviatoric strain rate [1/s]
+  double temperature = std::numeric_limits<double>::quiet_NaN();  // [K]; NaN: none
 };
 
 class StrengthModel {
