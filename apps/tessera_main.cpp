@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -17,6 +19,7 @@
 #include "tessera/core/error.hpp"
 #include "tessera/io/csv_export.hpp"
 #include "tessera/io/history_columns.hpp"
+#include "tessera/io/probes.hpp"
 #include "tessera/io/render_snapshot.hpp"
 #include "tessera/io/snapshot.hpp"
 #include "tessera/run/run_problem.hpp"
@@ -99,6 +102,25 @@ int check_command(const std::string& deck, const std::vector<std::string>& sets)
   for (const auto& [m, count] : per_material)
     std::cout << fmt::format("  material '{}' ({}): {} particles\n", problem.materials[m].name,
                              problem.materials[m].eos->name(), count);
+  // Each probe's particle, how far from the asked point, and any other as near (a probe
+  // between particle rows follows the lowest-numbered of them).
+  const Particles& p = problem.particles;
+  for (const ProbeSpec& probe : problem.output.probes) {
+    const std::size_t i = nearest_material_particle(p, probe.x, probe.y);
+    const double distance = std::hypot(p.x[i] - probe.x, p.y[i] - probe.y);
+    std::cout << fmt::format("  probe '{}' at ({:.6g}, {:.6g}) m follows particle id {} (material "
+                             "'{}') at ({:.6g}, {:.6g}) m, {:.3g} m away\n",
+                             probe.name, probe.x, probe.y, p.id[i], problem.materials[p.material[i]].name,
+                             p.x[i], p.y[i], distance);
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (j == i || p.is_void[j]) continue;
+      const double other = std::hypot(p.x[j] - probe.x, p.y[j] - probe.y);
+      if (std::abs(other - distance) <= 1e-9 * std::max(distance, 1e-300))
+        std::cout << fmt::format("    as near: particle id {} at ({:.6g}, {:.6g}) m (the probe sits "
+                                 "between particles; it took the lowest id)\n",
+                                 p.id[j], p.x[j], p.y[j]);
+    }
+  }
   return 0;
 }
 
@@ -106,11 +128,11 @@ int check_command(const std::string& deck, const std::vector<std::string>& sets)
 // entry's reference density, EOS, sound speed c0, shear modulus G and yield stress Y.
 int materials_command() {
   const MaterialLibrary library = load_material_library(material_library_path());
-  std::cout << fmt::format("materials library {}\n{:<12} {:<14} {:>12} {:>10} {:>10} {:>10}\n",
+  std::cout << fmt::format("materials library {}\n{:<28} {:<14} {:>12} {:>10} {:>10} {:>10}\n",
                            library.path.string(), "name", "eos", "rho [kg/m3]", "c0 [m/s]",
                            "G [GPa]", "Y [GPa]");
   for (const LibraryMaterialSummary& m : summarize_material_library(library))
-    std::cout << fmt::format("{:<12} {:<14} {:>12.6g} {:>10.0f} {:>10.4g} {:>10.4g}\n  source: {}\n",
+    std::cout << fmt::format("{:<28} {:<14} {:>12.6g} {:>10.0f} {:>10.4g} {:>10.4g}\n  source: {}\n",
                              m.name, m.eos, m.reference_density, m.sound_speed,
                              1e-9 * m.shear_modulus, 1e-9 * m.yield_stress, m.source);
   return 0;

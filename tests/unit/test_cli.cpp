@@ -93,6 +93,16 @@ TEST(Cli, CheckCountsParticlesPerMaterial) {
   EXPECT_NE(r.out.find("2000 particles"), std::string::npos) << r.out;
 }
 
+// The low-velocity impact's probes sit on the symmetry axis, between two rows of particles:
+// check says which particle each follows, how far away, and which other was as near.
+TEST(Cli, CheckSaysWhichParticleEachProbeFollows) {
+  const Result r = tessera("check " + std::string(TESSERA_SOURCE_DIR) + "/examples/lv_impact.toml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("probe 'point_1' at (0.0088125, 0) m follows particle id"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.000258 m away"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("as near: particle id"), std::string::npos) << r.out;
+}
+
 TEST(Cli, RunThatCannotReachItsEndTimeIsStatusThree) {
   const fs::path out = scratch("short");
   const Result r = tessera("run " + kSod + " -o " + out.string() + " --set run.max_steps=3");
