@@ -57,27 +57,17 @@ std::string continue_command(const std::string& deck, const fs::path& directory,
   return command + " --restart " + shell_quoted(checkpoint.string());
 }
 
-int run_command(const std::string& deck, const std::string& output,
-                const std::vector<std::string>& sets, RunOptions options) {
-  const Problem problem = load_deck(deck, sets);
-  const fs::path directory = output.empty() ? fs::path("out") / problem.name : fs::path(output);
-  options.progress_on_terminal = isatty(STDERR_FILENO) != 0;
-  const RunSummary s = run_problem(problem, directory, std::cerr, options);
-  const fs::path checkpoint = directory / "checkpoint.h5";
-  if (s.stop_signal != 0) {
-    std::cerr << fmt::format(
-        "tessera: stopped by signal {} at step {}, t = {:.6g} s; continue with\n  {}\n",
-        s.stop_signal, s.steps, s.time,
-        continue_command(deck, directory, sets, options.quiet, checkpoint));
-    return kExitSignalBase + s.stop_signal;
-  }
-  std::cout << fmt::format(
-      "done: {} steps, {} mesh rebuilds, t = {:.6g} s, {:.2f} s wall, {:.3g} particle-steps/s\n"
+// The run's summary: steps, rebuilds, wall time, particle-steps per second, the energy and mass
+// balance, void and outflow particles, where the outputs are. `how`: "done" or "failed".
+void print_summary(std::ostream& out, const std::string& how, const RunSummary& s,
+                   const fs::path& directory) {
+  out << fmt::format(
+      "{}: {} steps, {} mesh rebuilds, t = {:.6g} s, {:.2f} s wall, {:.3g} particle-steps/s\n"
       "      total energy change {:.3e} (relative), mass change {:.3e}, largest surface "
       "volumetric error {:.3e}\n"
       "{}{}"
       "      outputs in {}\n",
-      s.steps, s.rebuilds, s.time, s.wall_seconds,
+      how, s.steps, s.rebuilds, s.time, s.wall_seconds,
       s.wall_seconds > 0 ? static_cast<double>(s.particle_steps) / s.wall_seconds : 0.0,
       s.relative_energy_error, s.relative_mass_error, s.largest_surface_volume_error,
       s.void_removed + s.void_added > 0
@@ -90,6 +80,30 @@ int run_command(const std::string& deck, const std::string& output,
                         s.outflow_removed)
           : std::string(),
       directory.string());
+}
+
+int run_command(const std::string& deck, const std::string& output,
+                const std::vector<std::string>& sets, RunOptions options) {
+  const Problem problem = load_deck(deck, sets);
+  const fs::path directory = output.empty() ? fs::path("out") / problem.name : fs::path(output);
+  options.progress_on_terminal = isatty(STDERR_FILENO) != 0;
+  RunSummary s;
+  try {
+    s = run_problem(problem, directory, std::cerr, options);
+  } catch (const RunFailed& failure) {
+    // The same summary as a finished run's, up to the failure; the error follows (main).
+    print_summary(std::cout, "failed", failure.summary(), directory);
+    throw;
+  }
+  const fs::path checkpoint = directory / "checkpoint.h5";
+  if (s.stop_signal != 0) {
+    std::cerr << fmt::format(
+        "tessera: stopped by signal {} at step {}, t = {:.6g} s; continue with\n  {}\n",
+        s.stop_signal, s.steps, s.time,
+        continue_command(deck, directory, sets, options.quiet, checkpoint));
+    return kExitSignalBase + s.stop_signal;
+  }
+  print_summary(std::cout, "done", s, directory);
   return 0;
 }
 

@@ -108,6 +108,9 @@ TEST(Cli, RunThatCannotReachItsEndTimeIsStatusThree) {
   const Result r = tessera("run " + kSod + " -o " + out.string() + " --set run.max_steps=3");
   EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("run.max_steps = 3"), std::string::npos) << r.err;
+  // The summary of the run up to the failure, as a finished run prints it.
+  EXPECT_NE(r.out.find("failed: 3 steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total energy change"), std::string::npos) << r.out;
   // What was written until then is whole: the history has its header and four rows.
   std::ifstream in(out / "history.csv");
   int lines = 0;

@@ -138,7 +138,14 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
   int stop_signal = 0;
   const StopSignalHandler stop;
   while (sim.time() < end_time - tolerance) {
-    step_or_save_failure(sim, problem.run, outputs, report);
+    try {
+      step_or_save_failure(sim, problem.run, outputs, report);
+    } catch (const PhysicsError& e) {
+      report.finish();
+      RunSummary summary = summarize(sim, outputs.progress(), first_step);
+      summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+      throw RunFailed(e.what(), summary);
+    }
     const bool at_end = sim.time() >= end_time - tolerance;
     outputs.write_due(sim, at_end);
     if (at_end || report.due())

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <string>
 
+#include "tessera/core/error.hpp"
 #include "tessera/problem/problem.hpp"
 
 namespace tessera {
@@ -30,6 +32,17 @@ struct RunSummary {
   double largest_surface_volume_error = 0.0;  // over the history rows of the whole run
   long void_removed = 0, void_added = 0;       // void particles, since t = 0
   int stop_signal = 0;  // SIGINT or SIGTERM when the run was asked to stop early, else 0
+};
+
+// A run that went non-physical (status 3): the error, and the summary of the run up to it.
+class RunFailed : public PhysicsError {
+ public:
+  RunFailed(const std::string& what, RunSummary summary)
+      : PhysicsError(what), summary_(summary) {}
+  const RunSummary& summary() const { return summary_; }
+
+ private:
+  RunSummary summary_;
 };
 
 // Progress goes to `progress`. A restart continues history.csv and probes.csv (truncated to
