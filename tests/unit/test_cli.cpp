@@ -191,6 +191,19 @@ TEST(Cli, RestartWithOutflowAndPeriodicSidesContinuesBitForBit) {
 
 // A checkpoint continued with a different problem (here a finer lattice) is refused with a
 // message; changing only the end time is a continuation (the bit-for-bit tests above).
+// With strength and void: the paper's low-velocity impact (4,800 particles), rebuilt every
+// third step, through the first contact; plastic work and the void's population continue too.
+TEST(Cli, RestartWithStrengthAndVoidContinuesBitForBit) {
+  expect_restart_bit_for_bit("strength_void",
+                             std::string(TESSERA_SOURCE_DIR) + "/examples/lv_impact.toml --quiet" +
+                                 " --set run.mesh_rebuild_every=3" +
+                                 " --set output.snapshot_interval=0.2e-6" +
+                                 " --set output.history_interval=0.02e-6",
+                             0.4e-6);
+  const std::string history = slurp(test_directory() / "strength_void_straight" / "history.csv");
+  EXPECT_NE(history.find("plastic_work"), std::string::npos);
+}
+
 TEST(Cli, RestartWithADifferentProblemIsStatusTwo) {
   const fs::path out = scratch("other_problem");
   Result r = tessera("run " + kSod + " --quiet --set run.end_time=0.002 -o " + out.string());
