@@ -146,6 +146,15 @@ TEST(Walls, TotalsPlusTheWallsImpulseAreConstant) {
   expect_balanced(initial, balance(sim), initial.mass);
 }
 
+// The Sod deck's gas in the box [0, 1] x [0, height], periodic both ways; the tests lay their
+// own particles.
+Problem periodic_box(double height, double end_time) {
+  return load_deck(kSodDeck,
+                   {"domain.boundaries.x_min=\"periodic\"", "domain.boundaries.x_max=\"periodic\"",
+                    "domain.boundaries.y_min=\"periodic\"", "domain.boundaries.y_max=\"periodic\"",
+                    fmt::format("domain.y_max={}", height), fmt::format("run.end_time={}", end_time)});
+}
+
 // A periodic box [0, 1] x [0, 0.1] of ideal gas (gamma 1.4) at p = 1 moving at (1, 0) with the
 // density 1 + 0.5 exp(-((x - 0.5) / 0.1)^2): after t = 1 s the pulse is back where it began.
 struct PulseRun {
@@ -158,10 +167,7 @@ double pulse_density(double x) { return 1.0 + 0.5 * std::exp(-std::pow((x - 0.5)
 
 PulseRun advect_pulse(double spacing) {
   const double height = 0.1;
-  const Problem problem = load_deck(
-      kSodDeck, {"domain.boundaries.x_min=\"periodic\"", "domain.boundaries.x_max=\"periodic\"",
-                 "domain.boundaries.y_min=\"periodic\"", "domain.boundaries.y_max=\"periodic\"",
-                 fmt::format("domain.y_max={}", height), "run.end_time=1.0"});
+  const Problem problem = periodic_box(height, 1.0);
   Particles particles;
   const int nx = static_cast<int>(std::lround(1.0 / spacing));
   const int ny = static_cast<int>(std::lround(height / spacing));
@@ -206,10 +212,7 @@ TEST(Periodic, ADensityPulseReturnsToItsStart) {
 // should be back where it began; the error falls with the spacing (second order).
 double sound_wave_error(double spacing) {
   const double eps = 1e-3, c = std::sqrt(1.4), height = 0.1, period = 1.0 / c;
-  const Problem problem = load_deck(
-      kSodDeck, {"domain.boundaries.x_min=\"periodic\"", "domain.boundaries.x_max=\"periodic\"",
-                 "domain.boundaries.y_min=\"periodic\"", "domain.boundaries.y_max=\"periodic\"",
-                 fmt::format("domain.y_max={}", height), fmt::format("run.end_time={}", period)});
+  const Problem problem = periodic_box(height, period);
   auto wave = [&](double x) { return eps * std::sin(2.0 * M_PI * x); };
   Particles particles;
   const int nx = static_cast<int>(std::lround(1.0 / spacing));
@@ -247,10 +250,7 @@ TEST(Periodic, AUniformFlowCrossesTheSeamsUnchanged) {
   const double spacing = 0.02, row = spacing * std::sqrt(3.0) / 2.0;
   const int nx = 50, ny = 10;
   const double height = ny * row;
-  const Problem problem = load_deck(
-      kSodDeck, {"domain.boundaries.x_min=\"periodic\"", "domain.boundaries.x_max=\"periodic\"",
-                 "domain.boundaries.y_min=\"periodic\"", "domain.boundaries.y_max=\"periodic\"",
-                 fmt::format("domain.y_max={}", height), "run.end_time=0.5"});
+  const Problem problem = periodic_box(height, 0.5);
   Particles particles;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)

@@ -78,26 +78,35 @@ LatticeFill graded_lattice_points(double spacing, const GradedSpacing& grading,
   return fill;
 }
 
+namespace {
+
+// The n points of the ring between radii `inner` and `outer` about the centre, at its
+// mid-radius and angles (j + rotation) 2 pi / n, each with its share of the ring's area.
+void add_ring(const Annulus& annulus, double inner, double outer, long n, double rotation,
+              const BoundingBox& window, LatticeFill& fill) {
+  const double radius = 0.5 * (inner + outer);
+  const double angular_step = 2.0 * std::numbers::pi / static_cast<double>(n);
+  const double cell_area = std::numbers::pi * (outer * outer - inner * inner) / static_cast<double>(n);
+  for (long j = 0; j < n; ++j) {
+    const double angle = (static_cast<double>(j) + rotation) * angular_step;
+    const double x = annulus.centre_x + radius * std::cos(angle);
+    const double y = annulus.centre_y + radius * std::sin(angle);
+    if (!inside(window, x, y)) continue;
+    fill.points.push_back({x, y});
+    fill.cell_area.push_back(cell_area);
+  }
+}
+
+}  // namespace
+
 LatticeFill ring_lattice_points(const Annulus& annulus, const RingLattice& rings,
                                 const BoundingBox& window) {
   const double ring_width = (annulus.outer_radius - annulus.inner_radius) / rings.n_rings;
-  const double angular_step = 2.0 * std::numbers::pi / rings.n_per_ring;
   LatticeFill fill;
   for (int i = 0; i < rings.n_rings; ++i) {
     const double inner = annulus.inner_radius + i * ring_width;
-    const double outer = inner + ring_width;
-    const double radius = 0.5 * (inner + outer);
-    // The ring's area, pi (outer^2 - inner^2), shared equally by its points.
-    const double cell_area = std::numbers::pi * (outer * outer - inner * inner) / rings.n_per_ring;
-    const double rotation = rings.rotation + 0.5 * i;
-    for (int j = 0; j < rings.n_per_ring; ++j) {
-      const double angle = (j + rotation) * angular_step;
-      const double x = annulus.centre_x + radius * std::cos(angle);
-      const double y = annulus.centre_y + radius * std::sin(angle);
-      if (!inside(window, x, y)) continue;
-      fill.points.push_back({x, y});
-      fill.cell_area.push_back(cell_area);
-    }
+    add_ring(annulus, inner, inner + ring_width, rings.n_per_ring, rings.rotation + 0.5 * i,
+             window, fill);
   }
   return fill;
 }
@@ -110,20 +119,9 @@ LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing,
   LatticeFill fill;
   for (int i = 0; i < n_rings; ++i) {
     const double inner = annulus.inner_radius + i * ring_width;
-    const double outer = inner + ring_width;
-    const double radius = 0.5 * (inner + outer);
+    const double radius = inner + 0.5 * ring_width;
     const long n = std::max(3L, std::lround(2.0 * std::numbers::pi * radius / spacing));
-    const double angular_step = 2.0 * std::numbers::pi / static_cast<double>(n);
-    const double cell_area = std::numbers::pi * (outer * outer - inner * inner) / static_cast<double>(n);
-    const double rotation = 0.5 * (i % 2);
-    for (long j = 0; j < n; ++j) {
-      const double angle = (static_cast<double>(j) + rotation) * angular_step;
-      const double x = annulus.centre_x + radius * std::cos(angle);
-      const double y = annulus.centre_y + radius * std::sin(angle);
-      if (!inside(window, x, y)) continue;
-      fill.points.push_back({x, y});
-      fill.cell_area.push_back(cell_area);
-    }
+    add_ring(annulus, inner, inner + ring_width, n, 0.5 * (i % 2), window, fill);
   }
   return fill;
 }

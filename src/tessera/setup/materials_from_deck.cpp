@@ -30,31 +30,37 @@ void read_ideal_gas(TableReader& table, Material& material) {
       "hugoniot_slope", material.eos->default_hugoniot_slope(), Range::greater_than(0));
 }
 
-void read_stiffened_gas(TableReader& table, Material& material) {
-  const double reference_density =
-      table.require_number("reference_density", Range::greater_than(0));
-  const double bulk_sound_speed = table.require_number("bulk_sound_speed", Range::greater_than(0));
-  const double gruneisen_gamma = table.require_number("gruneisen_gamma", Range::greater_than(1));
-  const double min_pressure =
+// The keys the stiffened gas and the Mie-Grueneisen EOS share; gruneisen_gamma must exceed
+// `lowest_gamma` (1 for the stiffened gas's gamma0, 0 for Gamma0). Sets the Hugoniot slope.
+struct ReferenceStateKeys {
+  double reference_density, bulk_sound_speed, gruneisen_gamma, min_pressure;
+};
+
+ReferenceStateKeys read_reference_state(TableReader& table, Material& material, double lowest_gamma) {
+  ReferenceStateKeys keys{};
+  keys.reference_density = table.require_number("reference_density", Range::greater_than(0));
+  keys.bulk_sound_speed = table.require_number("bulk_sound_speed", Range::greater_than(0));
+  keys.gruneisen_gamma = table.require_number("gruneisen_gamma", Range::greater_than(lowest_gamma));
+  keys.min_pressure =
       table.get_number("min_pressure", kNoTensionLimit, Range::closed(kNoTensionLimit, 0));
   material.hugoniot_slope = table.require_number("hugoniot_slope", Range::greater_than(0));
-  material.eos = std::make_shared<StiffenedGas>(
-      reference_density, bulk_sound_speed, gruneisen_gamma, material.hugoniot_slope, min_pressure);
+  return keys;
+}
+
+void read_stiffened_gas(TableReader& table, Material& material) {
+  const ReferenceStateKeys k = read_reference_state(table, material, 1.0);
+  material.eos = std::make_shared<StiffenedGas>(k.reference_density, k.bulk_sound_speed,
+                                                k.gruneisen_gamma, material.hugoniot_slope,
+                                                k.min_pressure);
 }
 
 // The Mie-Grueneisen EOS on a linear U_s = c0 + s u_p Hugoniot (eos/mie_gruneisen.hpp): the
 // stiffened gas's keys, gruneisen_gamma being Gamma0 itself (> 0).
 void read_mie_gruneisen(TableReader& table, Material& material) {
-  const double reference_density =
-      table.require_number("reference_density", Range::greater_than(0));
-  const double bulk_sound_speed = table.require_number("bulk_sound_speed", Range::greater_than(0));
-  const double gruneisen_gamma = table.require_number("gruneisen_gamma", Range::greater_than(0));
-  const double min_pressure =
-      table.get_number("min_pressure", kNoTensionLimit, Range::closed(kNoTensionLimit, 0));
-  material.hugoniot_slope = table.require_number("hugoniot_slope", Range::greater_than(0));
-  material.eos = std::make_shared<MieGruneisen>(reference_density, bulk_sound_speed,
-                                                material.hugoniot_slope, gruneisen_gamma,
-                                                min_pressure);
+  const ReferenceStateKeys k = read_reference_state(table, material, 0.0);
+  material.eos = std::make_shared<MieGruneisen>(k.reference_density, k.bulk_sound_speed,
+                                                material.hugoniot_slope, k.gruneisen_gamma,
+                                                k.min_pressure);
 }
 
 // Eq. (18)'s parameters, in the paper's g-cm-us units (pressures in Mbar), as section 4.2.1
