@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -208,6 +209,10 @@ int main(int argc, char** argv) {
   std::vector<double> colour_range;
   render->add_option("--range", colour_range, "the colour bar's ends LOW HIGH (default: the field's)")
       ->expected(2);
+  std::vector<double> window;
+  render->add_option("--window", window, "draw only x0,x1,y0,y1 [m] of the domain")
+      ->expected(4)
+      ->delimiter(',');
 
   auto* materials = app.add_subcommand("materials", "list the materials library");
 
@@ -229,7 +234,9 @@ int main(int argc, char** argv) {
         picture.range_low = colour_range[0];
         picture.range_high = colour_range[1];
       }
-      render_snapshot_png(snapshot, field, png, picture);
+      std::optional<Domain> area;
+      if (window.size() == 4) area = Domain{window[0], window[1], window[2], window[3]};
+      render_snapshot_png(snapshot, field, png, picture, area);
       std::cout << fmt::format("wrote {}\n", png);
       return 0;
     }

@@ -278,6 +278,20 @@ TEST_F(RenderTest, RenderCommandDrawsASnapshotField) {
                     dir_).status,
             0);
   EXPECT_TRUE(Picture(dir_ / "density.png").ok());
+  // A window: the picture's map is the window's shape, its colour bar the window's own range
+  // (here all high-pressure gas: the top colour across).
+  ASSERT_EQ(tessera("render " + snapshot.string() + " --field pressure --width 600 --window 0,0.1,0,0.05 -o " +
+                        (dir_ / "window.png").string(),
+                    dir_).status,
+            0);
+  const Picture zoom(dir_ / "window.png");
+  ASSERT_TRUE(zoom.ok());
+  EXPECT_EQ(zoom.height(), rendered_image_size(Domain{0.0, 0.1, 0.0, 0.05}, options).height);
+  const Result backwards = tessera("render " + snapshot.string() + " --field pressure --window 1,0,0,1 -o " +
+                                       (dir_ / "no.png").string(),
+                                   dir_);
+  EXPECT_EQ(backwards.status, 2);
+  EXPECT_NE(backwards.err.find("needs x0 < x1"), std::string::npos) << backwards.err;
   // The volumetric error of eq. (46) is the snapshot's, not a particle field: the undisturbed
   // gas at the left end has none, the middle of a -1 to 1 % bar, not its low end.
   ASSERT_EQ(tessera("render " + snapshot.string() + " --field volume_error --range -1 1 --width 600 -o " +
