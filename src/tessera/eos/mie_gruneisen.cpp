@@ -44,15 +44,19 @@ MieGruneisen::Reference MieGruneisen::reference(double density) const {
   return {p, e, (dp_deta - gamma0_ * rho0_ * de_deta) * deta_drho};
 }
 
-double MieGruneisen::pressure(double density, double internal_energy) const {
-  const Reference ref = reference(density);
+double MieGruneisen::pressure_off(const Reference& ref, double internal_energy) const {
   return std::max(min_pressure_, ref.pressure + gamma0_ * rho0_ * (internal_energy - ref.energy));
+}
+
+double MieGruneisen::pressure(double density, double internal_energy) const {
+  return pressure_off(reference(density), internal_energy);
 }
 
 // Eq. (20): c^2 = (dp/drho)_e + p / rho^2 (dp/de)_rho, (dp/de)_rho = Gamma0 rho0.
 double MieGruneisen::sound_speed_squared(double density, double internal_energy) const {
-  const double p = pressure(density, internal_energy);
-  const double c2 = reference(density).dp_drho_at_fixed_e + p / (density * density) * gamma0_ * rho0_;
+  const Reference ref = reference(density);  // once: pressure and slope from it
+  const double p = pressure_off(ref, internal_energy);
+  const double c2 = ref.dp_drho_at_fixed_e + p / (density * density) * gamma0_ * rho0_;
   return std::max(kMinSoundSpeedFraction * c0_ * c0_, c2);
 }
 

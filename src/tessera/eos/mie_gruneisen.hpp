@@ -37,6 +37,9 @@ class MieGruneisen final : public EquationOfState {
   Reference reference(double density) const;
 
  private:
+  // p = p_ref + Gamma0 rho0 (e - e_ref), clamped at the tension limit.
+  double pressure_off(const Reference& ref, double internal_energy) const;
+
   double rho0_, c0_, s_, gamma0_, min_pressure_;
 };
 

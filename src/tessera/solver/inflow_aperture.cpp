@@ -89,7 +89,7 @@ std::size_t InflowAperture::add_layers(Particles& particles, const MaterialTable
 double wall_face_velocity(const std::vector<InflowSpec>& specs, const Mesh& mesh, std::size_t f) {
   if (specs.empty()) return 0.0;
   const std::size_t g = static_cast<std::size_t>(mesh.face_right[f]) - mesh.n_cells;
-  if (mesh.ghost_mirror_x[g] == mesh.ghost_mirror_y[g]) return 0.0;  // a corner image: never on a segment
+  if (mesh.is_corner_image(g)) return 0.0;  // never on a segment
   const Side wall = mesh.ghost_face_side(f);
   const bool x_wall = wall == Side::x_min || wall == Side::x_max;
   const double along = x_wall ? mesh.face_mid_y[f] : mesh.face_mid_x[f];
