@@ -93,6 +93,10 @@ gruneisen_gamma = 2.1
 [material.strength]
 yield_stress = 2.9e8
 
+[material.failure]
+spall_strength = 1.2e9
+principal_stress_limit = 1.5e9
+
 [[region]]
 material = "gas"
 shape = "rectangle"

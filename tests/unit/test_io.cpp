@@ -305,7 +305,7 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
     EXPECT_TRUE(dataset.starts_with('/')) << dataset;
     ++references;
   }
-  EXPECT_EQ(references, 2u * 20u);  // topology, geometry, 17 scalars, velocity
+  EXPECT_EQ(references, 2u * 21u);  // topology, geometry, 18 scalars, velocity
 }
 
 // The CSV names the deviator as snapshots and probes do, and gives the yield ratio: 1 for a

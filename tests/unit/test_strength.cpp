@@ -7,6 +7,7 @@
 #include <random>
 
 #include "tessera/eos/stiffened_gas.hpp"
+#include "tessera/material/tensile_failure.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
 #include "tessera/solver/cell_coupling.hpp"
 #include "tessera/solver/deviatoric_operator.hpp"
@@ -191,6 +192,33 @@ TEST(JohnsonCookModel, FlowStressFollowsTheThreeFactors) {
   EXPECT_EQ(y(0.2, 1e3, 1400.0), 0.0);                               // molten
   EXPECT_DOUBLE_EQ(y(0.0, 0.0, std::numeric_limits<double>::quiet_NaN()), 9.0e7);  // no temperature
   EXPECT_EQ(copper.shear_modulus({}), 4.6e10);
+}
+
+// Spall (material/tensile_failure.hpp): the mean stress of sigma = -p I + s is -p; the largest
+// principal stress is the larger of the in-plane one from Mohr's circle and s_zz - p.
+TEST(TensileFailure, FailsOnTheMeanStressBeyondTheSpallStrength) {
+  TensileFailure failure;
+  failure.spall_strength = 1.0e9;
+  EXPECT_FALSE(failure.fails(-0.99e9, 0.0, 0.0, 0.0));
+  EXPECT_TRUE(failure.fails(-1.01e9, 0.0, 0.0, 0.0));
+  // A deviator does not change the mean stress.
+  EXPECT_FALSE(failure.fails(-0.99e9, 3e8, -1e8, 2e8));
+  EXPECT_FALSE(failure.fails(5e9, 0.0, 0.0, 0.0));  // compression never fails it
+}
+
+TEST(TensileFailure, LargestPrincipalStressIncludesTheOutOfPlaneComponent) {
+  // In plane: s = [[1, 2], [2, -3]] 1e8, centre -1e8, radius sqrt(4 + 4) 1e8: 1.828e8;
+  // s_zz = 2e8 is larger.
+  EXPECT_NEAR(TensileFailure::largest_principal_stress(0.0, 1e8, -3e8, 2e8), 2e8, 1e-3);
+  // s = [[3, 0], [0, 1]] 1e8: in plane 3e8 beats s_zz = -4e8; p = 1e8 shifts it.
+  EXPECT_NEAR(TensileFailure::largest_principal_stress(1e8, 3e8, 1e8, 0.0), 2e8, 1e-3);
+  EXPECT_NEAR(TensileFailure::largest_principal_stress(0.0, 1e8, -3e8, 0.0), 2e8, 1e-3);
+  EXPECT_NEAR(TensileFailure::largest_principal_stress(0.0, 1e8, -3e8, 2e8 * std::sqrt(3.0)),
+              -1e8 + 4e8, 1e-3);  // radius 4e8 beats s_zz
+  TensileFailure failure;
+  failure.principal_stress_limit = 1.5e8;
+  EXPECT_TRUE(failure.fails(0.0, 1e8, -3e8, 2e8));   // sigma_1 = 2e8: fails
+  EXPECT_FALSE(failure.fails(1e8, 1e8, -3e8, 2e8));  // sigma_1 = 1e8 under pressure: holds
 }
 
 }  // namespace

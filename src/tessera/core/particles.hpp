@@ -24,6 +24,7 @@ struct Particles {
   std::vector<long> id;               // never changes, never reused (outputs, probes)
   std::vector<int> material;         // index into the material table
   std::vector<std::uint8_t> is_void;  // 1 for void particles (section 3.5)
+  std::vector<std::uint8_t> failed;   // 1 once the particle has spalled (material/tensile_failure.hpp)
   long next_id = 0;                   // the id the next new particle gets
 
   std::size_t size() const { return x.size(); }
@@ -63,7 +64,7 @@ inline constexpr ParticleArray kParticleArrays[] = {
     {"plastic_strain", &Particles::plastic_strain}};
 
 // Calls visit(name, array) for every per-particle array, the doubles of kParticleArrays then
-// id, material and is_void. Resizing, copying and every file go through it, so a new array is one
+// id, material, is_void and failed. Resizing, copying and every file go through it, so a new array is one
 // more entry here. `SomeParticles` is Particles or const Particles.
 template <class SomeParticles, class Visit>
 void for_each_particle_array(SomeParticles& particles, Visit visit) {
@@ -71,6 +72,7 @@ void for_each_particle_array(SomeParticles& particles, Visit visit) {
   visit("id", particles.id);
   visit("material", particles.material);
   visit("is_void", particles.is_void);
+  visit("failed", particles.failed);
 }
 
 }  // namespace tessera

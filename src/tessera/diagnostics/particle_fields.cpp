@@ -11,7 +11,7 @@ namespace {
 using P = const Particles&;
 
 // The total stress is sigma = -p I + s (eq. 3).
-constexpr std::array<ParticleField, 16> fields = {{
+constexpr std::array<ParticleField, 17> fields = {{
     {"u", "m/s", [](P p, std::size_t i) { return p.u[i]; }},
     {"v", "m/s", [](P p, std::size_t i) { return p.v[i]; }},
     {"density", "kg/m^3", [](P p, std::size_t i) { return p.density[i]; }},
@@ -31,6 +31,7 @@ constexpr std::array<ParticleField, 16> fields = {{
     {"plastic_strain", "-", [](P p, std::size_t i) { return p.plastic_strain[i]; }},
     {"mass", "kg/m", [](P p, std::size_t i) { return p.mass[i]; }},
     {"material", "index", [](P p, std::size_t i) { return static_cast<double>(p.material[i]); }},
+    {"failed", "-", [](P p, std::size_t i) { return static_cast<double>(p.failed[i]); }},
 }};
 
 }  // namespace

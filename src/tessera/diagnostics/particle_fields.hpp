@@ -19,7 +19,7 @@ struct ParticleField {
 
 // Every field: u, v, density, pressure, internal_energy, sound_speed, deviatoric_xx,
 // deviatoric_yy, deviatoric_xy, stress_xx, stress_yy, stress_xy, von_mises, plastic_strain,
-// mass, material.
+// mass, material, failed.
 std::span<const ParticleField> particle_fields();
 
 std::optional<ParticleField> find_particle_field(std::string_view name);

@@ -21,8 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace hdf5;
 
-// 2: particle ids, the ghost map, the boundary flow; 3: the problem's fingerprint
-constexpr int kCheckpointVersion = 3;
+// 2: particle ids, the ghost map, the boundary flow; 3: the problem's fingerprint;
+// 4: the particles' failed flags (spall)
+constexpr int kCheckpointVersion = 4;
 
 template <class Owner, class T>
 using Column = std::pair<const char*, std::vector<T> Owner::*>;

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 using namespace hdf5;
 
 constexpr const char* snapshot_format = "tessera-snapshot";
-constexpr int snapshot_format_version = 4;  // 2: particle ids; 3: temperature; 4: yield_ratio
+constexpr int snapshot_format_version = 5;  // 2: ids; 3: temperature; 4: yield_ratio; 5: failed
 constexpr int xdmf_polygon = 3;  // XDMF cell type id of a polygon in a Mixed topology
 
 template <class T>
@@ -139,6 +139,10 @@ SnapshotData read_snapshot_file(hid_t file) {
       std::iota(values.begin(), values.end(), Element{0});
       return;
     }
+    if (version < 5 && std::string_view(name) == "failed") {
+      values.assign(n, Element{0});  // before spall, nothing had failed
+      return;
+    }
     values = read_field<Element>(file, name, n);
   });
   data.volume_error = read_field<double>(file, "volume_error", n);
@@ -165,7 +169,8 @@ constexpr XdmfScalar xdmf_scalars[] = {
     {"temperature", "Float", 8},   {"yield_ratio", "Float", 8},
     {"deviatoric_xx", "Float", 8}, {"deviatoric_yy", "Float", 8}, {"deviatoric_xy", "Float", 8},
     {"stress_xx", "Float", 8},     {"stress_yy", "Float", 8},     {"von_mises", "Float", 8},
-    {"id", "Int", 8},              {"material", "Int", 4},       {"is_void", "UChar", 1}};
+    {"id", "Int", 8},              {"material", "Int", 4},       {"is_void", "UChar", 1},
+    {"failed", "UChar", 1}};
 
 std::string xml_escaped(const std::string& text) {
   std::string escaped;

@@ -1,14 +1,17 @@
 #pragma once
 // A material: a name, its equation of state, the Hugoniot slope its Riemann problems use,
-// optionally a strength model with its yield criterion and a temperature model.
+// optionally a strength model with its yield criterion, a temperature model and a tensile
+// failure criterion.
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tessera/eos/equation_of_state.hpp"
 #include "tessera/material/temperature.hpp"
+#include "tessera/material/tensile_failure.hpp"
 #include "tessera/strength/strength_model.hpp"
 #include "tessera/strength/yield_criterion.hpp"
 
@@ -23,6 +26,8 @@ struct Material {
   YieldCriterion yield_criterion = YieldCriterion::paper;
   // Temperature, when the material gives a specific heat (material/temperature.hpp).
   std::shared_ptr<const TemperatureModel> temperature;
+  // Spall ([material.failure]); none: the material never fails.
+  std::optional<TensileFailure> failure;
 
   bool has_strength() const { return strength != nullptr; }
   // T [K] of a state; NaN for a material without a specific heat.

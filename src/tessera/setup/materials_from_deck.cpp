@@ -124,6 +124,21 @@ void read_strength(TableReader& table, Material& material) {
   table.reject_unknown_keys();
 }
 
+// [material.failure]: spall (material/tensile_failure.hpp). At least one of the two limits.
+void read_failure(TableReader& table, Material& material) {
+  if (!table.has("spall_strength") && !table.has("principal_stress_limit"))
+    table.fail_table("gives no criterion: set spall_strength (Pa, on the mean stress -p) and/or "
+                     "principal_stress_limit (Pa, on the largest principal stress)");
+  TensileFailure failure;
+  if (table.has("spall_strength"))
+    failure.spall_strength = table.require_number("spall_strength", Range::greater_than(0));
+  if (table.has("principal_stress_limit"))
+    failure.principal_stress_limit =
+        table.require_number("principal_stress_limit", Range::greater_than(0));
+  table.reject_unknown_keys();
+  material.failure = failure;
+}
+
 // specific_heat and room_temperature: the material then has a temperature
 // (material/temperature.hpp).
 void read_temperature(TableReader& table, Material& material) {
@@ -158,6 +173,7 @@ Material read_material(TableReader& table, std::string name) {
     read_osborne(table, material);
   read_temperature(table, material);
   if (auto strength = table.get_table("strength")) read_strength(*strength, material);
+  if (auto failure = table.get_table("failure")) read_failure(*failure, material);
   table.reject_unknown_keys();
   return material;
 }

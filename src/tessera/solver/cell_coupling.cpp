@@ -15,8 +15,10 @@ void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
       kind = mesh.ghost_face_kind(f) == BoundaryKind::wall ? FaceKind::wall : FaceKind::outflow;
     } else if (particles.is_void[l] != particles.is_void[r]) {
       kind = FaceKind::free_surface;
-    } else if (frictionless_interfaces && !particles.is_void[l] &&
-               particles.material[l] != particles.material[r]) {
+    } else if (!particles.is_void[l] &&
+               ((frictionless_interfaces && particles.material[l] != particles.material[r]) ||
+                particles.failed[l] || particles.failed[r])) {
+      // A spalled particle's faces carry compression only, as a frictionless interface.
       kind = FaceKind::slip_interface;
     }
     face_kind[f] = kind;

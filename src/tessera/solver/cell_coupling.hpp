@@ -20,7 +20,8 @@ namespace tessera {
 enum class FaceKind : std::uint8_t {
   interior,        // two cells of material, or two void cells, welded together
   free_surface,    // material against void (section 3.5)
-  slip_interface,  // two different materials with frictionless interfaces (section 4.3)
+  slip_interface,  // two different materials with frictionless interfaces (section 4.3), or
+                   // a face of a failed (spalled) particle: compression only, no shear
   wall,            // a reflective wall, or an inflow aperture's piston (section 4.4)
   outflow,         // a transmissive side: the cell's own state lies beyond it
 };

@@ -13,8 +13,9 @@ namespace tessera {
 
 namespace {
 
+// Void and failed (spalled) particles carry no deviatoric stress.
 bool has_strength(const MaterialTable& materials, const Particles& particles, long i) {
-  return !particles.is_void[i] && materials[particles.material[i]].has_strength();
+  return !particles.is_void[i] && !particles.failed[i] && materials[particles.material[i]].has_strength();
 }
 
 // The equivalent (von Mises) rate of the deviatoric strain rate, sqrt(2/3 e:e), with the

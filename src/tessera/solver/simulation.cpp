@@ -40,8 +40,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
              run.inflow),
       inflow_(run.inflow, domain),
       outflow_(domain) {
-  for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
-  has_void_ = has_void(particles_, run.inflow);
+  note_what_the_problem_has();
   inflow_.add_layers(particles_, materials_);
   rebuild_mesh();
   const std::span<const double> volume = coordinates_->cell_volume(mesh_);
@@ -73,8 +72,15 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       void_added_(state.void_added),
       outflow_removed_(state.outflow_removed),
       boundary_flow_(state.boundary_flow) {
-  for (const Material& m : materials_) any_strength_ = any_strength_ || m.has_strength();
-  has_void_ = has_void(particles_, run.inflow);
+  note_what_the_problem_has();
+}
+
+void Simulation::note_what_the_problem_has() {
+  for (const Material& m : materials_) {
+    any_strength_ = any_strength_ || m.has_strength();
+    any_failure_ = any_failure_ || m.failure.has_value();
+  }
+  has_void_ = has_void(particles_, run_.inflow);
 }
 
 SimulationState Simulation::state() const {
@@ -204,6 +210,7 @@ double Simulation::step(double max_dt) {
     throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_ + 1, time_ + dt, e.what()));
   }
   update_equation_of_state(particles_, materials_);
+  if (any_failure_) apply_tensile_failure(particles_, materials_);
   clock.lap(timings_.thermodynamics);
   if (run_.void_control.motion == VoidMotion::kinematic)
     kinematic_void_.update_velocities(dt, mesh_, points_, *coordinates_, run_.inflow, particles_);

@@ -82,6 +82,7 @@ class Simulation {
   const StepTimings& timings() const { return timings_; }
 
  private:
+  void note_what_the_problem_has();  // any_strength_, any_failure_, has_void_
   void rebuild_mesh();
   void build_mesh();
   void move_particles(double dt);
@@ -105,6 +106,7 @@ class Simulation {
   KinematicVoid kinematic_void_;
   VoidPopulation void_population_;
   bool any_strength_ = false;
+  bool any_failure_ = false;  // some material can spall ([material.failure])
   bool has_void_ = false;  // void particles now or through an inflow
   std::vector<double> old_u_, old_v_;
   std::vector<double> face_u_, face_v_;  // generator velocity at level n (particle_motion.hpp)

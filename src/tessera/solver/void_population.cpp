@@ -96,7 +96,77 @@ int farthest_vertex(const Mesh& mesh, const Particles& particles, int c) {
   return farthest;
 }
 
+// The first void particle, whose material and state new void in a crack copies; -1 if none.
+long void_template(const Particles& particles) {
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.is_void[i]) return static_cast<long>(i);
+  return -1;
+}
+
 }  // namespace
+
+// The speed at which the two particles of face f separate along its normal.
+double opening_speed(const Mesh& mesh, const Particles& particles, std::size_t f) {
+  const int l = mesh.face_left[f], r = mesh.face_right[f];
+  return (particles.u[r] - particles.u[l]) * mesh.face_normal_x[f] +
+         (particles.v[r] - particles.v[l]) * mesh.face_normal_y[f];
+}
+
+// A crack (docs/method.md, "Spall"): two material cells, one of them failed, separating
+// across their common face faster than across any other face of either, whose cells have both
+// grown beyond their volumes m / rho. A void particle halfway between them takes the opening;
+// in one dimension, with the gap w between cells of width h, it leaves them the error
+// (h - w) / 4 each against w / 2 before, so it goes in once w > h / 3: once their excess areas
+// add up to a third of their mean volume.
+long VoidPopulation::open_cracks(const Mesh& mesh, const Coordinates& coordinates,
+                                 Particles& particles) {
+  const long source = void_template(particles);
+  if (source < 0) return 0;
+  const std::size_t n = mesh.n_cells;
+  // Each failed cell's fastest-opening face to another material cell (-1: none opens).
+  fastest_opening_.assign(n, -1);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (particles.is_void[c] || !particles.failed[c]) continue;
+    const int ci = static_cast<int>(c);
+    double fastest = 0.0;
+    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (mesh.is_ghost_face(f) || particles.is_void[mesh.neighbour_particle(f, ci)]) continue;
+      const double speed = opening_speed(mesh, particles, f);
+      if (speed > fastest) {
+        fastest = speed;
+        fastest_opening_[c] = f;
+      }
+    }
+  }
+  long added = 0;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+    if (mesh.is_ghost_face(f)) continue;  // walls, outflows and periodic seams
+    const int l = mesh.face_left[f], r = mesh.face_right[f];
+    if (particles.is_void[l] || particles.is_void[r] || !(particles.failed[l] || particles.failed[r]))
+      continue;
+    const int face = static_cast<int>(f);
+    if ((particles.failed[l] && fastest_opening_[l] != face) ||
+        (particles.failed[r] && fastest_opening_[r] != face) || opening_speed(mesh, particles, f) <= 0.0)
+      continue;
+    const double volume_l = coordinates.in_plane_area(mesh, l, particles.volume(l));
+    const double volume_r = coordinates.in_plane_area(mesh, r, particles.volume(r));
+    const double excess_l = mesh.cell_area[l] - volume_l, excess_r = mesh.cell_area[r] - volume_r;
+    if (excess_l <= 0.0 || excess_r <= 0.0 || excess_l + excess_r < (volume_l + volume_r) / 6.0)
+      continue;
+    const double m_l = particles.mass[l], m_r = particles.mass[r];
+    const double density = particles.density[source];
+    particles.add(0.5 * (particles.x[l] + particles.x[r]), 0.5 * (particles.y[l] + particles.y[r]),
+                  (m_l * particles.u[l] + m_r * particles.u[r]) / (m_l + m_r),
+                  (m_l * particles.v[l] + m_r * particles.v[r]) / (m_l + m_r),
+                  density * (excess_l + excess_r), density, particles.internal_energy[source],
+                  particles.material[source], true);
+    particles.pressure.back() = particles.pressure[source];
+    particles.sound_speed.back() = particles.sound_speed[source];
+    ++added;
+  }
+  return added;
+}
 
 bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
                                  const Coordinates& coordinates, const VoidControl& control,
@@ -144,6 +214,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     particles.sound_speed.back() = particles.sound_speed[c];
     ++change.added;
   }
+  change.added += open_cracks(mesh, coordinates, particles);
   std::size_t kept = 0;
   const std::size_t total = particles.size();
   for (std::size_t i = 0; i < total; ++i) {

@@ -14,6 +14,9 @@
 //  - a void cell larger than split_ratio times its reference area is split in two (the new
 //    particle, a copy of the old, halfway from it toward its cell's farthest vertex), so free
 //    surfaces keep their resolution as void opens behind them.
+//  - two material cells, one of them failed (spall), that are parting get a void particle
+//    between them once their gap would be better filled by void than shared (open_cracks), so
+//    void moves into an opening crack; a problem without void particles has none to copy.
 // The reference area of a void cell that touches material is the mean area of its material
 // neighbours (the local resolution of the surface); of any other void cell, its own
 // thermodynamic volume m / rho (its initial area for the kinematic void; a split copies it, so
@@ -50,7 +53,10 @@ class VoidPopulation {
                    const VoidControl& control, const Particles& particles) const;
 
  private:
+  long open_cracks(const Mesh& mesh, const Coordinates& coordinates, Particles& particles);
+
   std::vector<std::uint8_t> remove_;
+  std::vector<int> fastest_opening_;  // per failed cell: the face it separates fastest across
   std::vector<int> split_toward_vertex_;  // per cell: the vertex a split aims at, or -1
 };
 
