@@ -256,6 +256,21 @@ TEST(Cli, TimestepBelowTheFloorIsStatusThreeAndSavesTheState) {
   EXPECT_EQ(tessera::read_snapshot(out / "failure_snapshot.h5").particles.size(), 2000u);
 }
 
+// Health check: a CFL step that falls below run.dt_collapse of the run's largest stops the run
+// (a crawl at a collapsed step would otherwise look like a hang). Sod's CFL step falls to about
+// half its first as the waves form, so a limit of 0.6 stops it in its first steps.
+TEST(Cli, CollapsingTimestepIsStatusThreeAndNamesTheLimit) {
+  const fs::path out = scratch("collapse");
+  const Result r = tessera("run " + kSod + " -o " + out.string() + " --set run.dt_collapse=0.6");
+  EXPECT_EQ(r.status, 3);
+  for (const char* words : {"collapsed to", "of the run's largest", "run.dt_collapse = 0.6",
+                            "particle ", "failure_snapshot.h5"})
+    EXPECT_NE(r.err.find(words), std::string::npos) << words << "\n" << r.err;
+  const Result fine = tessera("run " + kSod + " -o " + scratch("no_collapse").string() +
+                              " --set run.end_time=0.02 --quiet");
+  EXPECT_EQ(fine.status, 0) << fine.err;  // the default (1e-6) leaves a healthy run alone
+}
+
 TEST(Cli, ProgressLinesOnStderrAndSummaryOnStdout) {
   const fs::path out = scratch("progress");
   const Result r = tessera("run " + kSod + " -o " + out.string() + " --set run.end_time=0.005");

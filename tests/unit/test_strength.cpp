@@ -12,6 +12,7 @@
 #include "tessera/solver/cell_coupling.hpp"
 #include "tessera/solver/deviatoric_operator.hpp"
 #include "tessera/strength/johnson_cook.hpp"
+#include "tessera/strength/steinberg_guinan.hpp"
 #include "tessera/strength/stress_rotation.hpp"
 #include "tessera/strength/yield_criterion.hpp"
 
@@ -219,6 +220,71 @@ TEST(TensileFailure, LargestPrincipalStressIncludesTheOutOfPlaneComponent) {
   failure.principal_stress_limit = 1.5e8;
   EXPECT_TRUE(failure.fails(0.0, 1e8, -3e8, 2e8));   // sigma_1 = 2e8: fails
   EXPECT_FALSE(failure.fails(1e8, 1e8, -3e8, 2e8));  // sigma_1 = 1e8 under pressure: holds
+}
+
+
+// Steinberg-Guinan (strength/steinberg_guinan.hpp), each term alone against its closed form, with
+// OFHC copper's constants of Steinberg, Cochran & Guinan (1980).
+SteinbergGuinanParameters copper_steinberg_guinan() {
+  SteinbergGuinanParameters p;
+  p.shear_modulus = 4.77e10;
+  p.yield_stress = 1.2e8;
+  p.max_yield_stress = 6.4e8;
+  p.hardening_coefficient = 36.0;
+  p.hardening_exponent = 0.45;
+  p.pressure_coefficient = p.yield_pressure_coefficient = 2.83e-11;
+  p.temperature_coefficient = -3.77e-4;
+  p.reference_density = 8930.0;
+  p.reference_temperature = 300.0;
+  p.melts = true;
+  p.melt_temperature = 1790.0;
+  p.melt_exponent = 1.5;
+  p.melt_gruneisen_gamma = 2.02;
+  return p;
+}
+
+TEST(SteinbergGuinan, AtTheReferenceStateItIsG0AndY0) {
+  const SteinbergGuinan model(copper_steinberg_guinan());
+  const StrengthState reference{8930.0, 0.0, 0.0, 0.0, 0.0, 300.0};
+  EXPECT_DOUBLE_EQ(model.shear_modulus(reference), 4.77e10);
+  EXPECT_DOUBLE_EQ(model.yield_stress(reference), 1.2e8);
+  EXPECT_DOUBLE_EQ(model.melt_temperature(8930.0), 1790.0);
+}
+
+TEST(SteinbergGuinan, WorkHardensToItsCap) {
+  const SteinbergGuinan model(copper_steinberg_guinan());
+  for (double eps : {0.01, 0.05, 0.2}) {
+    const StrengthState s{8930.0, 0.0, 0.0, eps, 0.0, 300.0};
+    EXPECT_NEAR(model.yield_stress(s), 1.2e8 * std::pow(1.0 + 36.0 * eps, 0.45), 1e-6);
+    EXPECT_DOUBLE_EQ(model.shear_modulus(s), 4.77e10);  // G does not harden
+  }
+  // 1.2e8 (1 + 36 eps)^0.45 passes Y_max = 6.4e8 at eps = 1.1
+  EXPECT_DOUBLE_EQ(model.yield_stress({8930.0, 0.0, 0.0, 2.0, 0.0, 300.0}), 6.4e8);
+}
+
+TEST(SteinbergGuinan, PressureStiffensAndStrengthensThroughEtaToTheMinusAThird) {
+  const SteinbergGuinan model(copper_steinberg_guinan());
+  const double rho = 1.2 * 8930.0, p = 30e9;
+  const StrengthState s{rho, p, 0.0, 0.0, 0.0, 300.0};
+  const double factor = 1.0 + 2.83e-11 * p / std::cbrt(1.2);
+  EXPECT_NEAR(model.shear_modulus(s), 4.77e10 * factor, 1e-3);
+  EXPECT_NEAR(model.yield_stress(s), 1.2e8 * factor, 1e-6);
+}
+
+TEST(SteinbergGuinan, HeatSoftensAndMeltingRemovesStrength) {
+  const SteinbergGuinan model(copper_steinberg_guinan());
+  const StrengthState hot{8930.0, 0.0, 0.0, 0.0, 0.0, 800.0};
+  EXPECT_NEAR(model.shear_modulus(hot), 4.77e10 * (1.0 - 3.77e-4 * 500.0), 1e-3);
+  EXPECT_NEAR(model.yield_stress(hot), 1.2e8 * (1.0 - 3.77e-4 * 500.0), 1e-6);
+  // Lindemann: compressed by 10 %, T_m = 1790 exp(3 (1 - 1/1.1)) 1.1^(2 (2.02 - 1.5 - 1/3)).
+  const double t_melt = 1790.0 * std::exp(3.0 * (1.0 - 1.0 / 1.1)) * std::pow(1.1, 2.0 * (2.02 - 1.5 - 1.0 / 3.0));
+  EXPECT_NEAR(model.melt_temperature(1.1 * 8930.0), t_melt, 1e-9);
+  EXPECT_GT(model.yield_stress({1.1 * 8930.0, 0.0, 0.0, 0.0, 0.0, t_melt - 1.0}), 0.0);
+  EXPECT_EQ(model.yield_stress({1.1 * 8930.0, 0.0, 0.0, 0.0, 0.0, t_melt}), 0.0);
+  EXPECT_EQ(model.shear_modulus({1.1 * 8930.0, 0.0, 0.0, 0.0, 0.0, t_melt}), 0.0);
+  // Without a temperature the thermal term and melting are left out.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_DOUBLE_EQ(model.yield_stress({8930.0, 0.0, 0.0, 0.0, 0.0, none}), 1.2e8);
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 // Elastic-plastic waves with known answers (section 3.4; docs/method.md, "Reference solutions for
 // the tests"): the speeds of elastic longitudinal and shear waves, and the two-wave structure of a
 // uniaxial-strain impact (elastic precursor at the Hugoniot elastic limit, plastic wave behind),
-// for both yield criteria; energy conservation with plastic work; first versus second order.
+// for both yield criteria and with Johnson-Cook work hardening (the hardening piston); energy
+// conservation with plastic work; first versus second order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "tessera/diagnostics/totals.hpp"
 #include "tessera/setup/deck.hpp"
@@ -122,16 +125,20 @@ TEST(ElasticWaves, PlaneShearWaveTravelsAtTheShearSpeed) {
 }
 
 struct ImpactCase {
+  const char* name;
   const char* criterion;
   double hel;  // analytic Hugoniot elastic limit [Pa] (docs/method.md)
+  std::vector<std::string> strength;  // more [material.strength] overrides
 };
 
 class FlyerPlate : public ::testing::TestWithParam<ImpactCase> {};
 
 TEST_P(FlyerPlate, PrecursorAtTheElasticLimitThenAPlasticWave) {
   const ImpactCase c = GetParam();
-  const Problem problem = load_deck(
-      kDeck, {std::string("material[0].strength.yield_criterion=\"") + c.criterion + "\""});
+  std::vector<std::string> overrides = {std::string("material[0].strength.yield_criterion=\"") +
+                                        c.criterion + "\""};
+  overrides.insert(overrides.end(), c.strength.begin(), c.strength.end());
+  const Problem problem = load_deck(kDeck, overrides);
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   const Totals start = compute_totals(sim.particles());
   // Precursor speed from its half-amplitude point between 2.5 and 4 us.
@@ -158,16 +165,24 @@ TEST_P(FlyerPlate, PrecursorAtTheElasticLimitThenAPlasticWave) {
 
   // The plastic wave: near the wall the material has flowed and the stress is far above HEL.
   const Particles& p = sim.particles();
-  double wall_stress = 0.0, wall_strain = 0.0;
+  double wall_stress = 0.0, wall_strain = 0.0, wall_flow_stress = 0.0;
   int n = 0;
+  const StrengthModel& strength = *sim.materials()[0].strength;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.x[i] > 2e-3 && p.x[i] < 6e-3) {
       wall_stress += -stress_xx(p, i);
       wall_strain += p.plastic_strain[i];
+      wall_flow_stress += strength.yield_stress({p.density[i], p.pressure[i], p.internal_energy[i],
+                                                 p.plastic_strain[i]});
       ++n;
     }
   EXPECT_GT(wall_stress / n, 3.0 * c.hel);
   EXPECT_GT(wall_strain / n, 1e-3);
+  // Behind the plastic wave a hardening solid flows at more than its initial yield stress.
+  if (!c.strength.empty()) {
+    EXPECT_GT(wall_flow_stress / n, 1.05 * kYield);
+  }
+  RecordProperty("flow_stress_behind_plastic_wave_Pa", std::to_string(wall_flow_stress / n));
   // Energy, with the plastic work in the internal energy, is conserved in the closed channel.
   const Totals end = compute_totals(p);
   EXPECT_NEAR(end.total_energy, start.total_energy, 1e-10 * start.total_energy);
@@ -179,10 +194,22 @@ TEST_P(FlyerPlate, PrecursorAtTheElasticLimitThenAPlasticWave) {
 // (K + 4G/3) Y / (2G) for plane-strain von Mises; sqrt(6/5) times that for eq. (16).
 const double kHelVonMises = (kBulk + 4.0 * kShear / 3.0) * kYield / (2.0 * kShear);
 
-INSTANTIATE_TEST_SUITE_P(BothCriteria, FlyerPlate,
-                         ::testing::Values(ImpactCase{"paper", std::sqrt(1.2) * kHelVonMises},
-                                           ImpactCase{"plane_strain_von_mises", kHelVonMises}),
-                         [](const auto& info) { return std::string(info.param.criterion); });
+// The hardening piston: Johnson-Cook linear work hardening (B = 2 GPa, n = 1 on Table I's A, no
+// rate term) leaves the elastic precursor as it is (eps_p = 0 up to the elastic limit: the same
+// speed and HEL) and flows at more than A behind it. (With 2024-T351's n = 0.34 the HEL plateau
+// reads 3.8 % high: the 1e-4 of plastic strain the numerical precursor front leaves raises
+// Y = A + B eps^n by 6 % where the slope of eps^n is unbounded.)
+INSTANTIATE_TEST_SUITE_P(
+    BothCriteria, FlyerPlate,
+    ::testing::Values(ImpactCase{"paper", "paper", std::sqrt(1.2) * kHelVonMises, {}},
+                      ImpactCase{"plane_strain_von_mises", "plane_strain_von_mises", kHelVonMises, {}},
+                      ImpactCase{"johnson_cook_hardening",
+                                 "plane_strain_von_mises",
+                                 kHelVonMises,
+                                 {"material[0].strength.model=\"johnson_cook\"",
+                                  "material[0].strength.hardening_modulus=2.0e9",
+                                  "material[0].strength.hardening_exponent=1.0"}}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 TEST(FlyerPlate, SecondOrderResolvesThePrecursorMoreSharply) {
   // Columns across the precursor's rise from 10% to 90% of the elastic limit, at 2 us.

@@ -67,6 +67,7 @@ RunControl read_run(TableReader run) {
   control.dt_initial = run.get_number("dt_initial", control.dt_initial, Range::at_least(0));
   control.dt_min = run.get_number("dt_min", kDefaultDtMinFraction * control.end_time,
                                   Range::at_least(0));
+  control.dt_collapse = run.get_number("dt_collapse", control.dt_collapse, Range::left_open(0, 1));
   control.frictionless_interfaces =
       run.get_string_choice("material_interfaces", "welded", kInterfaces) == "frictionless";
   run.reject_unknown_keys();

@@ -12,6 +12,7 @@
 #include "tessera/eos/osborne.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
 #include "tessera/strength/johnson_cook.hpp"
+#include "tessera/strength/steinberg_guinan.hpp"
 
 namespace tessera {
 
@@ -19,8 +20,8 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kEquationsOfState = {"ideal_gas", "stiffened_gas",
                                                                "mie_gruneisen", "osborne"};
-constexpr std::array<std::string_view, 2> kStrengthModels = {"elastic_perfectly_plastic",
-                                                             "johnson_cook"};
+constexpr std::array<std::string_view, 3> kStrengthModels = {"elastic_perfectly_plastic",
+                                                             "johnson_cook", "steinberg_guinan"};
 constexpr std::array<std::string_view, 2> kYieldCriteria = {"paper", "plane_strain_von_mises"};
 constexpr double kNoTensionLimit = -std::numeric_limits<double>::infinity();
 
@@ -110,6 +111,44 @@ std::shared_ptr<const StrengthModel> read_johnson_cook(TableReader& table, const
   return std::make_shared<JohnsonCook>(p);
 }
 
+// model = "steinberg_guinan" (strength/steinberg_guinan.hpp): pressure hardening needs the
+// EOS's reference density; the thermal term and melting need the material's temperature.
+std::shared_ptr<const StrengthModel> read_steinberg_guinan(TableReader& table, const Material& material,
+                                                           double shear_modulus, double yield_stress) {
+  SteinbergGuinanParameters p;
+  p.shear_modulus = shear_modulus;
+  p.yield_stress = yield_stress;
+  p.reference_density = material.eos->reference_density();
+  if (!(p.reference_density > 0.0))
+    table.fail("model", "steinberg_guinan needs an equation of state with a reference density "
+                        "(stiffened_gas, mie_gruneisen, osborne), not an ideal gas");
+  p.max_yield_stress = table.get_number("max_yield_stress", std::numeric_limits<double>::infinity(),
+                                        Range::at_least(yield_stress));
+  p.hardening_coefficient = table.get_number("hardening_coefficient", 0.0, Range::at_least(0));
+  p.hardening_exponent = table.get_number("hardening_exponent", 1.0, Range::greater_than(0));
+  p.initial_plastic_strain = table.get_number("initial_plastic_strain", 0.0, Range::at_least(0));
+  p.pressure_coefficient = table.get_number("pressure_coefficient", 0.0, Range::at_least(0));
+  p.yield_pressure_coefficient =
+      table.get_number("yield_pressure_coefficient", p.pressure_coefficient, Range::at_least(0));
+  const bool thermal = table.has("temperature_coefficient") || table.has("melt_temperature");
+  if (thermal && !material.temperature)
+    table.fail(table.has("temperature_coefficient") ? "temperature_coefficient" : "melt_temperature",
+               "depends on temperature, but the material has none: give the material "
+               "specific_heat (J/kg/K) and room_temperature (K)");
+  p.temperature_coefficient = table.get_number("temperature_coefficient", 0.0, Range::finite());
+  if (material.temperature) p.reference_temperature = material.temperature->room_temperature();
+  p.melts = table.has("melt_temperature");
+  if (p.melts) {
+    p.melt_temperature = table.require_number("melt_temperature", Range::greater_than(p.reference_temperature));
+    p.melt_exponent = table.require_number("melt_exponent", Range::finite());
+    p.melt_gruneisen_gamma = table.require_number("melt_gruneisen_gamma", Range::greater_than(0));
+  } else {
+    for (const char* key : {"melt_exponent", "melt_gruneisen_gamma"})
+      if (table.has(key)) table.fail(key, "applies with melt_temperature (T_m0) only");
+  }
+  return std::make_shared<SteinbergGuinan>(p);
+}
+
 void read_strength(TableReader& table, Material& material) {
   const std::string model = table.require_string_choice("model", kStrengthModels);
   const double shear_modulus = table.require_number("shear_modulus", Range::greater_than(0));
@@ -119,6 +158,8 @@ void read_strength(TableReader& table, Material& material) {
                                  : YieldCriterion::plane_strain_von_mises;
   if (model == "johnson_cook")
     material.strength = read_johnson_cook(table, material, shear_modulus, yield_stress);
+  else if (model == "steinberg_guinan")
+    material.strength = read_steinberg_guinan(table, material, shear_modulus, yield_stress);
   else
     material.strength = std::make_shared<ElasticPerfectlyPlastic>(shear_modulus, yield_stress);
   table.reject_unknown_keys();

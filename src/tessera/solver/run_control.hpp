@@ -39,6 +39,9 @@ struct RunControl {
   double dt_max_growth = 1.1;       // largest ratio dt^{n+1}/dt^n
   double dt_initial = 0.0;          // first step [s]; 0 = the CFL step
   double dt_min = 0.0;              // [s] a CFL step below this stops the run (health check)
+  // A CFL step below this fraction of the run's largest so far has collapsed: the run stops
+  // (health check).
+  double dt_collapse = 1e-6;
   VoidControl void_control;
   // Faces between two different materials: welded (the paper's default) or frictionless, with
   // no shear and no tension (section 4.3's suggestion).

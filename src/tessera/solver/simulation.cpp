@@ -123,8 +123,10 @@ void Simulation::update_signal_speed() {
   }
 }
 
-// The CFL step; below run.dt_min the run has stalled (a collapsing or tangling cell), and the
-// error names the particle that limits the step.
+// The CFL step; below run.dt_min, or below run.dt_collapse of the largest CFL step of the run
+// so far, the run has stalled (a collapsing or tangling cell), and the error names the
+// particle that limits the step. (The largest step is not in the checkpoint: after a restart
+// it is the largest since.)
 double Simulation::stable_timestep() {
   const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
   const StableStep stable =
@@ -133,6 +135,13 @@ double Simulation::stable_timestep() {
   limiting_material_ = particles_.material[stable.cell];
   limiting_is_void_ = particles_.is_void[stable.cell] != 0;
   const double dt = stable.dt;
+  largest_stable_dt_ = std::max(largest_stable_dt_, dt);
+  if (dt < run_.dt_collapse * largest_stable_dt_)
+    throw PhysicsError(fmt::format(
+        "step {}, t = {:.6g} s: the stable timestep collapsed to {:.6g} s, {:.3g} of the run's "
+        "largest ({:.6g} s; the limit is run.dt_collapse = {:.3g}); it is set by {}",
+        steps_ + 1, time_, dt, dt / largest_stable_dt_, largest_stable_dt_, run_.dt_collapse,
+        describe_step_limit()));
   if (dt >= run_.dt_min) return dt;
   throw PhysicsError(fmt::format(
       "step {}, t = {:.6g} s: the stable timestep {:.6g} s fell below run.dt_min = {:.6g} s; "

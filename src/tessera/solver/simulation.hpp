@@ -114,6 +114,7 @@ class Simulation {
   std::size_t limiting_cell_ = 0;     // the cell that set the last stable step,
   int limiting_material_ = -1;        // its material (-1 before the first step)
   bool limiting_is_void_ = false;
+  double largest_stable_dt_ = 0.0;    // the largest CFL step so far (run.dt_collapse)
   double plastic_work_ = 0.0;
   double time_ = 0.0;
   double last_dt_ = 0.0;
