@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -196,10 +197,18 @@ int main(int argc, char** argv) {
 
   std::string field, png;
   RenderOptions picture;
-  auto* render = app.add_subcommand("render", "draw one field of a snapshot as a PNG");
-  render->add_option("snapshot", snapshot, "a snapshot_NNNNN.h5 file")->required();
+  auto* render = app.add_subcommand(
+      "render", "draw one field of a snapshot as a PNG; of a run directory, every snapshot (frames)");
+  render->add_option("snapshot", snapshot,
+                     "a snapshot_NNNNN.h5 file, or a run's directory (all its snapshots, or with "
+                     "--time the one nearest it)")
+      ->required();
   render->add_option("--field", field, "the field to colour by, e.g. density")->required();
-  render->add_option("-o,--output", png, "the PNG file to write")->required();
+  render->add_option("-o,--output", png,
+                     "the PNG file to write (the frames' directory for a whole run)")
+      ->required();
+  double render_time = std::numeric_limits<double>::quiet_NaN();
+  render->add_option("--time", render_time, "with a run directory: the snapshot nearest this time [s]");
   render->add_flag("--mesh", picture.draw_mesh, "draw every cell edge");
   render->add_option("--contours", picture.contour_interval, "contour lines at this interval")
       ->check(CLI::PositiveNumber);
@@ -236,8 +245,19 @@ int main(int argc, char** argv) {
       }
       std::optional<Domain> area;
       if (window.size() == 4) area = Domain{window[0], window[1], window[2], window[3]};
-      render_snapshot_png(snapshot, field, png, picture, area);
-      std::cout << fmt::format("wrote {}\n", png);
+      const bool run_directory = std::filesystem::is_directory(snapshot);
+      if (!run_directory && !std::isnan(render_time))
+        throw InputError(fmt::format("--time picks among a run's snapshots: give the run's "
+                                     "directory, not the snapshot file '{}'",
+                                     snapshot));
+      if (run_directory && std::isnan(render_time)) {
+        const std::size_t frames = render_run_sequence(snapshot, field, png, picture, area);
+        std::cout << fmt::format("wrote {} frames in {}\n", frames, png);
+        return 0;
+      }
+      const std::string chosen = run_directory ? snapshot_nearest(snapshot, render_time).string() : snapshot;
+      render_snapshot_png(chosen, field, png, picture, area);
+      std::cout << fmt::format("wrote {}{}\n", png, run_directory ? " from " + chosen : "");
       return 0;
     }
     return export_command(snapshot, csv);

@@ -18,6 +18,7 @@
 #include "tessera/core/error.hpp"
 #include "tessera/io/contour_lines.hpp"
 #include "tessera/io/png_render.hpp"
+#include "tessera/io/render_snapshot.hpp"
 
 namespace tessera {
 namespace {
@@ -323,6 +324,54 @@ TEST_F(RenderTest, RenderCommandDrawsASnapshotField) {
   EXPECT_EQ(tessera("render /nonexistent.h5 --field density -o " + (dir_ / "y.png").string(),
                     dir_).status,
             2);
+
+  // A run's directory: --time takes the snapshot nearest it (0 and 0.05 s here); without it
+  // every snapshot becomes a frame, all on one colour bar; --time with a file is refused.
+  const fs::path run = dir_ / "sod";
+  EXPECT_EQ(snapshot_nearest(run, 0.01).filename(), "snapshot_00000.h5");
+  EXPECT_EQ(snapshot_nearest(run, 0.04).filename(), "snapshot_00001.h5");
+  EXPECT_EQ(tessera("render " + run.string() + " --time 0.04 --field pressure -o " +
+                        (dir_ / "nearest.png").string(),
+                    dir_).status,
+            0);
+  EXPECT_TRUE(Picture(dir_ / "nearest.png").ok());
+  const Result frames = tessera("render " + run.string() + " --field pressure --width 300 -o " +
+                                    (dir_ / "frames").string(),
+                                dir_);
+  ASSERT_EQ(frames.status, 0) << frames.err;
+  ASSERT_TRUE(Picture(dir_ / "frames/pressure_00000.png").ok());
+  ASSERT_TRUE(Picture(dir_ / "frames/pressure_00001.png").ok());
+  // One bar for the series: the initial p = 1 is its top in the first frame and in the last.
+  EXPECT_TRUE(near(Picture(dir_ / "frames/pressure_00000.png").at(kLeft + 5, kTop + 5), kViridisHigh, 40));
+  EXPECT_TRUE(near(Picture(dir_ / "frames/pressure_00001.png").at(kLeft + 5, kTop + 5), kViridisHigh, 40));
+  const Result file_with_time = tessera("render " + snapshot.string() + " --time 0.04 --field pressure -o " +
+                                            (dir_ / "z.png").string(),
+                                        dir_);
+  EXPECT_EQ(file_with_time.status, 2);
+  EXPECT_NE(file_with_time.err.find("give the run's directory"), std::string::npos) << file_with_time.err;
+  EXPECT_THROW(snapshot_nearest(dir_ / "frames", 0.0), InputError);  // no snapshots there
+}
+
+// --field material: each material in its own colour with a legend of the names (flyer index 0,
+// target 1 of 3: the low and the middle of the colour map; the void material's cells are all
+// blank, so it is listed once, as "void", in grey) in place of a colour bar of indices.
+TEST_F(RenderTest, MaterialFieldHasALegendOfTheMaterialNames) {
+  const std::string deck = std::string(TESSERA_SOURCE_DIR) + "/examples/spall_plate.toml";
+  ASSERT_EQ(tessera("run " + deck + " -o " + (dir_ / "spall").string() + " --set run.end_time=1e-8",
+                    dir_).status,
+            0);
+  const fs::path png = dir_ / "material.png";
+  ASSERT_EQ(tessera("render " + (dir_ / "spall/snapshot_00000.h5").string() +
+                        " --field material --width 600 -o " + png.string(),
+                    dir_).status,
+            0);
+  const Picture picture(png);
+  ASSERT_TRUE(picture.ok());
+  const int swatch_x = kLeft + 600 + 24 + 7;  // the legend's swatches, 20 px apart
+  EXPECT_TRUE(near(picture.at(swatch_x, kTop + 7), kViridisLow, 10));        // flyer
+  EXPECT_TRUE(near(picture.at(swatch_x, kTop + 27), Rgb{33, 145, 140}, 10));  // target
+  EXPECT_TRUE(near(picture.at(swatch_x, kTop + 47), kVoidGrey, 10));  // void
+  EXPECT_TRUE(near(picture.at(swatch_x, kTop + 67), Rgb{255, 255, 255}, 10));  // nothing more
 }
 
 }  // namespace

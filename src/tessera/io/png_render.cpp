@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <unordered_map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -101,6 +102,8 @@ bool is_blank(const RenderOptions& options, std::size_t cell) {
 // The options' colour range when given, else the range over the cells that are not blanked and
 // have a colourable value.
 ColourScale colour_scale_of(std::span<const double> values, const RenderOptions& options) {
+  if (!options.category_names.empty())  // one colour per name, whichever are present
+    return ColourScale(0.0, static_cast<double>(options.category_names.size() - 1), false);
   if (std::isfinite(options.range_low) && std::isfinite(options.range_high)) {
     if (!(options.range_low < options.range_high))
       throw std::runtime_error(fmt::format("colour range {:g} to {:g}: the low end must be below "
@@ -273,6 +276,38 @@ void draw_colour_bar(cairo_t* cr, const ColourScale& scale, const std::string& u
             label_font_size, left, top - 8, false);
 }
 
+// The legend of a categorical field: a swatch of the colour of each name that some painted
+// cell has, with the name beside it, top down, and the blank (void) colour when any cell is
+// blank.
+void draw_legend(cairo_t* cr, std::span<const double> values, const ColourScale& scale,
+                 const RenderOptions& options, int left, int top, int height) {
+  std::vector<std::uint8_t> present(options.category_names.size(), 0);
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    const double k = values[c];
+    if (!is_blank(options, c) && k >= 0.0 && k < static_cast<double>(present.size()))
+      present[static_cast<std::size_t>(k)] = 1;
+  }
+  std::vector<std::pair<std::string, Rgb>> entries;
+  for (std::size_t k = 0; k < options.category_names.size(); ++k)
+    if (present[k])
+      entries.emplace_back(options.category_names[k], viridis_at(scale.fraction(static_cast<double>(k))));
+  if (std::any_of(options.blank_cells.begin(), options.blank_cells.end(), [](std::uint8_t b) { return b != 0; }))
+    entries.emplace_back("void", blank_colour);
+  if (entries.empty()) return;
+  const double step = std::min(20.0, static_cast<double>(height) / static_cast<double>(entries.size()));
+  const double swatch = std::min(14.0, step - 2.0);
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const double y = top + k * step;
+    cairo_rectangle(cr, left, y, swatch, swatch);
+    set_colour(cr, entries[k].second);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    draw_text(cr, entries[k].first, label_font_size, left + swatch + 6, y + swatch - 2, false);
+  }
+}
+
 void render_to_png(const fs::path& path, const CellPolygons& cells, const Domain& domain,
                    std::span<const double> values, const RenderOptions& options,
                    const ColourScale& scale) {
@@ -289,8 +324,11 @@ void render_to_png(const fs::path& path, const CellPolygons& cells, const Domain
   cairo_set_source_rgb(cr.get(), 1, 1, 1);
   cairo_paint(cr.get());
   draw_map(cr.get(), cells, domain, values, options, scale);
-  draw_colour_bar(cr.get(), scale, options.unit, margin + map_width + bar_gap, title_band,
-                  bar_height);
+  if (options.category_names.empty())
+    draw_colour_bar(cr.get(), scale, options.unit, margin + map_width + bar_gap, title_band,
+                    bar_height);
+  else
+    draw_legend(cr.get(), values, scale, options, margin + map_width + bar_gap, title_band, bar_height);
   cairo_set_source_rgb(cr.get(), 0, 0, 0);
   draw_text(cr.get(), options.title, title_font_size, margin + map_width / 2.0,
             title_band - 14, true);

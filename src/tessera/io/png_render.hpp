@@ -7,6 +7,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tessera/core/domain.hpp"
 #include "tessera/io/cell_polygons.hpp"
@@ -32,6 +33,9 @@ struct RenderOptions {
   // range_low < range_high, both > 0 on a log scale.
   double range_low = std::numeric_limits<double>::quiet_NaN();
   double range_high = std::numeric_limits<double>::quiet_NaN();
+  // Non-empty: the values are indices into these names (materials), each drawn in its own
+  // colour with a legend of the names in place of the colour bar (and "void" for blank cells).
+  std::vector<std::string> category_names;
 };
 
 struct ImageSize {

@@ -14,58 +14,146 @@
 namespace tessera {
 
 namespace {
+
 // Not a particle field: the snapshot's own V_ERR of eq. (46), which needs the cells' areas.
 constexpr const char* kVolumeError = "volume_error";
+
+std::optional<ParticleField> checked_field(const std::string& field) {
+  const auto chosen = find_particle_field(field);
+  if (!chosen && field != kVolumeError)
+    throw InputError(fmt::format("--field {}: unknown field (allowed: {}, {})", field,
+                                 particle_field_names(), kVolumeError));
+  return chosen;
+}
+
+std::vector<double> field_values(const SnapshotData& data, const std::optional<ParticleField>& chosen) {
+  const Particles& p = data.particles;
+  std::vector<double> values(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    values[i] = chosen ? chosen->value(p, i) : 100.0 * data.volume_error[i];  // eq. (46), %
+  return values;
+}
+
+void check_window(const Domain& window) {
+  if (!(window.x_min < window.x_max) || !(window.y_min < window.y_max))
+    throw InputError(fmt::format("--window {},{},{},{}: needs x0 < x1 and y0 < y1", window.x_min,
+                                 window.x_max, window.y_min, window.y_max));
+}
+
+// The lowest and highest value of the material cells (whose particles lie in the window, if
+// any) that the colour bar can show; low > high when there is none.
+void widen_range(const SnapshotData& data, const std::vector<double>& values,
+                 const RenderOptions& options, const std::optional<Domain>& window, double& low,
+                 double& high) {
+  const Particles& p = data.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool inside = !window || (p.x[i] >= window->x_min && p.x[i] <= window->x_max &&
+                                    p.y[i] >= window->y_min && p.y[i] <= window->y_max);
+    if (p.is_void[i] || !inside || !std::isfinite(values[i]) || (options.log_scale && values[i] <= 0.0))
+      continue;
+    low = std::min(low, values[i]);
+    high = std::max(high, values[i]);
+  }
+}
+
+bool range_fixed(const RenderOptions& options) {
+  return std::isfinite(options.range_low) && std::isfinite(options.range_high);
+}
+
+void fix_range(double low, double high, const std::string& where, const std::string& field,
+               RenderOptions& options) {
+  if (!(low <= high))
+    throw InputError(fmt::format("{}: no particle with a {} value to draw", where, field));
+  if (low == high) high = low + std::max(1e-12, std::abs(low) * 1e-9);  // a uniform field
+  options.range_low = low;
+  options.range_high = high;
+}
+
+void draw(const SnapshotData& data, const std::string& field, const std::optional<ParticleField>& chosen,
+          const std::vector<double>& values, const std::filesystem::path& png, RenderOptions options,
+          const std::optional<Domain>& window) {
+  const Particles& p = data.particles;
+  options.title = fmt::format("{}  t = {:.4g} s", field, data.time);
+  options.unit = chosen ? chosen->unit : "%";
+  options.blank_cells = p.is_void;
+  options.cell_material = p.material;
+  if (chosen && chosen->name == "material") options.category_names = data.material_names;
+  render_cell_field_png(png, data.cells, window ? *window : bounding_box(data.cells), values, options);
+}
+
+SnapshotData read_drawable(const std::filesystem::path& snapshot) {
+  SnapshotData data = read_snapshot(snapshot);
+  if (data.particles.size() == 0)
+    throw InputError(fmt::format("'{}' holds no particles to draw", snapshot.string()));
+  return data;
+}
+
 }  // namespace
 
 void render_snapshot_png(const std::filesystem::path& snapshot, const std::string& field,
                          const std::filesystem::path& png, RenderOptions options,
                          const std::optional<Domain>& window) {
-  const auto chosen = find_particle_field(field);
-  if (!chosen && field != kVolumeError)
-    throw InputError(fmt::format("--field {}: unknown field (allowed: {}, {})", field,
-                                 particle_field_names(), kVolumeError));
-  const SnapshotData data = read_snapshot(snapshot);
-  if (data.particles.size() == 0)
-    throw InputError(fmt::format("'{}' holds no particles to draw", snapshot.string()));
-  const Particles& p = data.particles;
-  std::vector<double> values(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    values[i] = chosen ? chosen->value(p, i) : 100.0 * data.volume_error[i];  // eq. (46), %
-
-  options.title = fmt::format("{}  t = {:.4g} s", field, data.time);
-  options.unit = chosen ? chosen->unit : "%";
-  options.blank_cells = p.is_void;
-  options.cell_material = p.material;
-  if (!window) {
-    render_cell_field_png(png, data.cells, bounding_box(data.cells), values, options);
-    return;
-  }
-  if (!(window->x_min < window->x_max) || !(window->y_min < window->y_max))
-    throw InputError(fmt::format("--window {},{},{},{}: needs x0 < x1 and y0 < y1", window->x_min,
-                                 window->x_max, window->y_min, window->y_max));
-  // The colour bar of the cells in the window (their particles), unless the options fix it.
-  if (!std::isfinite(options.range_low) || !std::isfinite(options.range_high)) {
+  const auto chosen = checked_field(field);
+  if (window) check_window(*window);
+  const SnapshotData data = read_drawable(snapshot);
+  const std::vector<double> values = field_values(data, chosen);
+  // In a window the colour bar spans the cells in it, unless the options fix it.
+  if (window && !range_fixed(options)) {
     double low = std::numeric_limits<double>::infinity(), high = -low;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const bool counts = !p.is_void[i] && std::isfinite(values[i]) &&
-                          (!options.log_scale || values[i] > 0.0) &&
-                          p.x[i] >= window->x_min && p.x[i] <= window->x_max &&
-                          p.y[i] >= window->y_min && p.y[i] <= window->y_max;
-      if (!counts) continue;
-      low = std::min(low, values[i]);
-      high = std::max(high, values[i]);
-    }
-    if (!(low <= high))
-      throw InputError(fmt::format("--window {},{},{},{}: no particle of '{}' with a {} value "
-                                   "lies in it",
-                                   window->x_min, window->x_max, window->y_min, window->y_max,
-                                   snapshot.string(), field));
-    if (low == high) high = low + std::max(1e-12, std::abs(low) * 1e-9);  // a uniform field
-    options.range_low = low;
-    options.range_high = high;
+    widen_range(data, values, options, window, low, high);
+    fix_range(low, high,
+              fmt::format("--window {},{},{},{} of '{}'", window->x_min, window->x_max,
+                          window->y_min, window->y_max, snapshot.string()),
+              field, options);
   }
-  render_cell_field_png(png, data.cells, *window, values, options);
+  draw(data, field, chosen, values, png, options, window);
+}
+
+std::filesystem::path snapshot_nearest(const std::filesystem::path& directory, double time) {
+  const auto snapshots = run_snapshots(directory);
+  if (snapshots.empty())
+    throw InputError(fmt::format("'{}' holds no snapshot_NNNNN.h5 files", directory.string()));
+  std::filesystem::path nearest;
+  double distance = std::numeric_limits<double>::infinity();
+  for (const auto& snapshot : snapshots) {
+    const double d = std::abs(read_snapshot_time(snapshot) - time);
+    if (d < distance) {
+      distance = d;
+      nearest = snapshot;
+    }
+  }
+  return nearest;
+}
+
+std::size_t render_run_sequence(const std::filesystem::path& directory, const std::string& field,
+                                const std::filesystem::path& frames, RenderOptions options,
+                                const std::optional<Domain>& window) {
+  const auto chosen = checked_field(field);
+  if (window) check_window(*window);
+  const auto snapshots = run_snapshots(directory);
+  if (snapshots.empty())
+    throw InputError(fmt::format("'{}' holds no snapshot_NNNNN.h5 files", directory.string()));
+  // One colour bar for every frame: the options' or the field's over the whole series.
+  if (!range_fixed(options)) {
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const auto& snapshot : snapshots) {
+      const SnapshotData data = read_drawable(snapshot);
+      widen_range(data, field_values(data, chosen), options, window, low, high);
+    }
+    fix_range(low, high, fmt::format("the snapshots of '{}'", directory.string()), field, options);
+  }
+  std::error_code error;
+  std::filesystem::create_directories(frames, error);
+  if (error)
+    throw InputError(fmt::format("cannot make the frames directory '{}': {}", frames.string(),
+                                 error.message()));
+  for (const auto& snapshot : snapshots) {
+    const SnapshotData data = read_drawable(snapshot);
+    const std::string number = snapshot.stem().string().substr(9);  // snapshot_NNNNN
+    draw(data, field, chosen, field_values(data, chosen),
+         frames / fmt::format("{}_{}.png", field, number), options, window);
+  }
+  return snapshots.size();
 }
 
 }  // namespace tessera

@@ -1,6 +1,7 @@
 #pragma once
 // `tessera render`: a picture of one field of a snapshot file (io/png_render.hpp), with the
 // material interfaces and free surfaces the snapshot's materials and void flags give.
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -18,5 +19,17 @@ namespace tessera {
 void render_snapshot_png(const std::filesystem::path& snapshot, const std::string& field,
                          const std::filesystem::path& png, RenderOptions options,
                          const std::optional<Domain>& window = std::nullopt);
+
+// `tessera render RUN_DIRECTORY --time T`: the run's snapshot whose time is nearest T. Throws
+// InputError when the directory holds no snapshot.
+std::filesystem::path snapshot_nearest(const std::filesystem::path& directory, double time);
+
+// `tessera render RUN_DIRECTORY` (a movie's frames): every snapshot of the run drawn into the
+// directory `frames` as <field>_NNNNN.png, NNNNN the snapshot's number, all on one colour bar
+// (the options' range, or the field's over the whole series, in the window if one is given).
+// Returns how many frames it wrote.
+std::size_t render_run_sequence(const std::filesystem::path& directory, const std::string& field,
+                                const std::filesystem::path& frames, RenderOptions options,
+                                const std::optional<Domain>& window = std::nullopt);
 
 }  // namespace tessera

@@ -1,5 +1,6 @@
 #include "tessera/io/snapshot.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -238,7 +239,11 @@ SnapshotInfo write_snapshot(const std::filesystem::path& path, const Particles& 
   return SnapshotInfo{path, time, step, mesh.n_cells, mesh.n_vertices(), topology.size()};
 }
 
-SnapshotData read_snapshot(const std::filesystem::path& path) {
+namespace {
+
+// Opens a snapshot file and reads from it, every failure an InputError naming the file.
+template <class Read>
+auto with_snapshot_file(const std::filesystem::path& path, Read read) {
   if (!fs::exists(path))
     throw InputError(fmt::format("snapshot file '{}' does not exist", path.string()));
   try {
@@ -246,11 +251,35 @@ SnapshotData read_snapshot(const std::filesystem::path& path) {
     if (read_string_attribute_or_empty(file, "format") != snapshot_format)
       throw std::runtime_error(
           fmt::format("it has no format attribute \"{}\"", snapshot_format));
-    return read_snapshot_file(file);
+    return read(file);
   } catch (const std::runtime_error& e) {
     throw InputError(
         fmt::format("'{}' is not a readable Tessera snapshot: {}", path.string(), e.what()));
   }
+}
+
+}  // namespace
+
+SnapshotData read_snapshot(const std::filesystem::path& path) {
+  return with_snapshot_file(path, [](hid_t file) { return read_snapshot_file(file); });
+}
+
+double read_snapshot_time(const std::filesystem::path& path) {
+  return with_snapshot_file(path, [](hid_t file) { return read_attribute<double>(file, "time"); });
+}
+
+std::vector<std::filesystem::path> run_snapshots(const std::filesystem::path& directory) {
+  std::vector<fs::path> snapshots;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    const bool numbered = name.size() == 17 && name.starts_with("snapshot_") && name.ends_with(".h5") &&
+                          std::all_of(name.begin() + 9, name.begin() + 14,
+                                      [](char c) { return c >= '0' && c <= '9'; });
+    if (numbered) snapshots.push_back(entry.path());
+  }
+  std::sort(snapshots.begin(), snapshots.end());
+  return snapshots;
 }
 
 SnapshotSeries::SnapshotSeries(std::filesystem::path xdmf_path) : path_(std::move(xdmf_path)) {}

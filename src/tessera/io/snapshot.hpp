@@ -54,6 +54,13 @@ SnapshotInfo write_snapshot(const std::filesystem::path& path, const Particles& 
 // Throws InputError naming the file if it is missing, not HDF5, or not a Tessera snapshot.
 SnapshotData read_snapshot(const std::filesystem::path& path);
 
+// The time [s] a snapshot holds, read from its root attribute alone; throws as read_snapshot.
+double read_snapshot_time(const std::filesystem::path& path);
+
+// A run directory's snapshots, snapshot_NNNNN.h5, in the order of their numbers (the failure
+// and stopped snapshots are not among them); empty when there are none.
+std::vector<std::filesystem::path> run_snapshots(const std::filesystem::path& directory);
+
 // The XDMF index of a run's snapshots: a temporal collection of polygon grids with
 // cell-centred fields. Every add() rewrites the index atomically, so ParaView can open it
 // while the run continues.
