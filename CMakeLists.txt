@@ -12,6 +12,7 @@ endif()
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TESSERA_BENCH "Build the benchmarks" ON)
+option(TESSERA_FUZZ "Build the libFuzzer deck target tessera_fuzz_deck (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TESSERA_WERROR)
@@ -20,6 +21,9 @@ endif()
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TESSERA_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)
@@ -94,6 +98,23 @@ set_tests_properties(layering_catches_an_upward_include PROPERTIES PASS_REGULAR_
 add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
          -DSOURCE=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/tests/install/check_install.cmake)
 set_tests_properties(layering layering_catches_an_upward_include install PROPERTIES LABELS unit)
+
+# The deck fuzz target (tests/fuzz): its kept corpus replayed as a unit test; with
+# TESSERA_FUZZ=ON under clang, the libFuzzer binary tessera_fuzz_deck that searches for more.
+add_executable(tessera_fuzz_replay tests/fuzz/fuzz_deck.cpp tests/fuzz/replay_main.cpp)
+target_link_libraries(tessera_fuzz_replay PRIVATE tessera_core)
+add_test(NAME fuzz_deck_corpus COMMAND tessera_fuzz_replay ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus
+         ${CMAKE_SOURCE_DIR}/examples)
+set_tests_properties(fuzz_deck_corpus PROPERTIES LABELS unit TIMEOUT 120
+                     ENVIRONMENT "TESSERA_DATA=${CMAKE_SOURCE_DIR}/data")
+if(TESSERA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TESSERA_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  add_executable(tessera_fuzz_deck tests/fuzz/fuzz_deck.cpp)
+  target_compile_options(tessera_fuzz_deck PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(tessera_fuzz_deck PRIVATE tessera_core -fsanitize=fuzzer)
+endif()
 
 if(TESSERA_BENCH)
   find_package(benchmark REQUIRED)

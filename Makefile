@@ -11,8 +11,14 @@ build: deps
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# The demo: the impact of examples/demo.toml, then its pictures and energies in out/demo/.
+DEMO_WINDOW = 0.008,0.032,-0.012,0.012
 demo: build
 	$(BUILD)/tessera run examples/demo.toml -o out/demo
+	$(BUILD)/tessera render out/demo --time 3e-6 --field pressure --window $(DEMO_WINDOW) -o out/demo/pressure_3us.png
+	$(BUILD)/tessera render out/demo --time 8e-6 --field von_mises --window $(DEMO_WINDOW) -o out/demo/von_mises_8us.png
+	$(BUILD)/tessera render out/demo --time 8e-6 --field material --window $(DEMO_WINDOW) -o out/demo/material_8us.png
+	/usr/bin/python3 scripts/plot.py energy out/demo/history.csv -o out/demo/energies.png
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

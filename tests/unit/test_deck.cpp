@@ -311,8 +311,8 @@ TEST(Examples, SedovChargeHoldsItsEnergy) {
   EXPECT_NEAR(charge_energy, 1.0, 0.05);
 }
 
-TEST(Examples, DemoLatticesMeetWithoutGapsOrCrowding) {
-  const Problem demo = load_deck(example("demo.toml"));
+TEST(Examples, BlastLatticesMeetWithoutGapsOrCrowding) {
+  const Problem demo = load_deck(example("blast.toml"));
   const Particles& p = demo.particles;
   EXPECT_GT(p.size(), 9000u);
   EXPECT_LT(p.size(), 13000u);

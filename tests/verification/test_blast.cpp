@@ -151,13 +151,13 @@ TEST(BlastVerification, SedovShockRadiusIsotropyAndEnergy) {
   EXPECT_LT(fastest_ahead, 1e-3 * shock_speed);
 }
 
-// The `make demo` run (examples/demo.toml): a 10:1 blast in a closed box of air meets a heavy
-// gas cylinder. It has to reach its end time (it once stopped at 0.042 s with the blast at
+// The blast of examples/blast.toml (the `make demo` run before the impact): a 10:1 blast in a
+// closed box of air meets a heavy gas cylinder. It has to reach its end time (it once stopped at 0.042 s with the blast at
 // 100:1: docs/method.md, "Known limits"), with mass exact and total energy to round-off in the
 // closed box, and the cylinder compressed by the blast's shock beyond its initial 5 kg/m^3.
-TEST(ExampleDemo, RunsToItsEndTimeConservingMassAndEnergy) {
+TEST(ExampleBlast, RunsToItsEndTimeConservingMassAndEnergy) {
   const Problem problem =
-      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "demo.toml");
+      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "blast.toml");
   const double end_time = problem.run.end_time;
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   const Totals start = compute_totals(sim.particles());
@@ -171,6 +171,36 @@ TEST(ExampleDemo, RunsToItsEndTimeConservingMassAndEnergy) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.material[i] == 1) densest_heavy_gas = std::max(densest_heavy_gas, p.density[i]);
   EXPECT_GT(densest_heavy_gas, 6.0);
+}
+
+// The `make demo` run (examples/demo.toml): a steel cylinder at 1.5 km/s into an aluminium
+// plate reaches its end time with mass exact and total energy to round-off (the materials' own:
+// the void carries none), the steel has pressed into the plate (its front beyond the plate's
+// initial face at x = 15 mm) and the plate's back face has bulged out beyond x = 23 mm.
+TEST(ExampleDemo, TheImpactRunsToItsEndTimeConservingMassAndEnergy) {
+  const Problem problem =
+      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "demo.toml");
+  const double end_time = problem.run.end_time;
+  Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+  const Totals start = compute_totals(sim.particles());
+  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
+  const Totals end = compute_totals(sim.particles());
+  EXPECT_DOUBLE_EQ(sim.time(), end_time);
+  EXPECT_EQ(end.mass, start.mass);
+  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);
+  const Particles& p = sim.particles();
+  double steel_front = 0.0, plate_back = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.is_void[i]) continue;
+    if (p.material[i] == 0) steel_front = std::max(steel_front, p.x[i]);
+    if (p.material[i] == 1 && std::abs(p.y[i]) < 0.002) plate_back = std::max(plate_back, p.x[i]);
+  }
+  std::printf("demo impact at %.0f us: steel front at x = %.2f mm, plate back at %.2f mm, "
+              "plastic work %.4g J/m, %ld steps\n",
+              1e6 * end_time, 1e3 * steel_front, 1e3 * plate_back, sim.plastic_work(), sim.step_count());
+  EXPECT_GT(steel_front, 0.016);
+  EXPECT_GT(plate_back, 0.0235);
+  EXPECT_GT(sim.plastic_work(), 0.1 * start.kinetic_energy);
 }
 
 }  // namespace
