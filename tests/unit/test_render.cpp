@@ -202,6 +202,22 @@ TEST_F(RenderTest, MeshLinesAreDrawnOnEveryEdge) {
   EXPECT_LT(on_edge.r + on_edge.g + on_edge.b, inside.r + inside.g + inside.b - 30);
 }
 
+// Mesh lines fade where cells are small on the picture: 200 x 100 cells on a 400-pixel map are
+// 2 pixels across, and --mesh leaves the map the cells' colour instead of painting it dark.
+TEST_F(RenderTest, MeshLinesFadeWhereCellsAreAFewPixelsAcross) {
+  const CellPolygons cells = unit_squares(200, 100);
+  const std::vector<double> value(200 * 100, 1.0);
+  RenderOptions options;
+  options.map_width_pixels = 400;
+  const fs::path plain = dir_ / "plain.png", meshed = dir_ / "meshed.png";
+  render_cell_field_png(plain, cells, Domain{0.0, 200.0, 0.0, 100.0}, value, options);
+  options.draw_mesh = true;
+  render_cell_field_png(meshed, cells, Domain{0.0, 200.0, 0.0, 100.0}, value, options);
+  const Picture a(plain), b(meshed);
+  for (int x : {51, 100, 151, 200})
+    EXPECT_TRUE(near(b.at(kLeft + x, kTop + 51), a.at(kLeft + x, kTop + 51), 3)) << x;
+}
+
 // A linear field is reproduced exactly by the linear interpolant on the Delaunay triangles, so
 // every contour segment lies on its level line, also across the 4-cell (co-circular) vertices.
 TEST(ContourLines, LinearFieldGivesSegmentsOnTheLevelLines) {

@@ -183,11 +183,30 @@ void draw_cells(cairo_t* cr, const CellPolygons& cells, std::span<const double> 
   }
 }
 
+// Mesh lines thin out where the cells are small on the picture, so that a fine mesh does not
+// paint the map over: a cell less than mesh_fade_pixels across draws its edges fainter in
+// proportion, one under mesh_hidden_pixels not at all.
+constexpr double mesh_hidden_pixels = 2.0, mesh_fade_pixels = 6.0;
+
 void draw_mesh(cairo_t* cr, const CellPolygons& cells, const MapTransform& map) {
   cairo_set_line_width(cr, mesh_line_width);
-  set_colour(cr, mesh_colour);
-  for (std::size_t c = 0; c < cells.n_cells(); ++c) polygon_path(cr, cells, c, map);
-  cairo_stroke(cr);
+  for (std::size_t c = 0; c < cells.n_cells(); ++c) {
+    double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+    for (int k = cells.offset[c]; k < cells.offset[c + 1]; ++k) {
+      const int v = cells.vertex[k];
+      x_lo = std::min(x_lo, cells.vertex_x[v]);
+      x_hi = std::max(x_hi, cells.vertex_x[v]);
+      y_lo = std::min(y_lo, cells.vertex_y[v]);
+      y_hi = std::max(y_hi, cells.vertex_y[v]);
+    }
+    const double across = std::max(x_hi - x_lo, y_hi - y_lo) * map.to_pixels;
+    const double opacity =
+        std::clamp((across - mesh_hidden_pixels) / (mesh_fade_pixels - mesh_hidden_pixels), 0.0, 1.0);
+    if (opacity <= 0.0) continue;
+    cairo_set_source_rgba(cr, mesh_colour.r, mesh_colour.g, mesh_colour.b, opacity);
+    polygon_path(cr, cells, c, map);
+    cairo_stroke(cr);
+  }
 }
 
 // Whether the edge between cells a and b separates two materials, or material from void.
