@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -155,17 +156,23 @@ TEST(BlastVerification, SedovShockRadiusIsotropyAndEnergy) {
 // closed box of air meets a heavy gas cylinder. It has to reach its end time (it once stopped at 0.042 s with the blast at
 // 100:1: docs/method.md, "Known limits"), with mass exact and total energy to round-off in the
 // closed box, and the cylinder compressed by the blast's shock beyond its initial 5 kg/m^3.
-TEST(ExampleBlast, RunsToItsEndTimeConservingMassAndEnergy) {
-  const Problem problem =
-      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "blast.toml");
+// Runs an example deck to its end time and checks that it got there with mass exact and total
+// energy to round-off; returns the simulation and its initial totals.
+std::pair<Simulation, Totals> run_example_to_its_end(const char* deck) {
+  const Problem problem = load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / deck);
   const double end_time = problem.run.end_time;
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   const Totals start = compute_totals(sim.particles());
   while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
   const Totals end = compute_totals(sim.particles());
-  EXPECT_DOUBLE_EQ(sim.time(), end_time);
-  EXPECT_EQ(end.mass, start.mass);
-  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);
+  EXPECT_DOUBLE_EQ(sim.time(), end_time) << deck;
+  EXPECT_EQ(end.mass, start.mass) << deck;
+  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy) << deck;
+  return {std::move(sim), start};
+}
+
+TEST(ExampleBlast, RunsToItsEndTimeConservingMassAndEnergy) {
+  const auto [sim, start] = run_example_to_its_end("blast.toml");
   const Particles& p = sim.particles();
   double densest_heavy_gas = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -178,16 +185,7 @@ TEST(ExampleBlast, RunsToItsEndTimeConservingMassAndEnergy) {
 // the void carries none), the steel has pressed into the plate (its front beyond the plate's
 // initial face at x = 15 mm) and the plate's back face has bulged out beyond x = 23 mm.
 TEST(ExampleDemo, TheImpactRunsToItsEndTimeConservingMassAndEnergy) {
-  const Problem problem =
-      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / "demo.toml");
-  const double end_time = problem.run.end_time;
-  Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
-  const Totals start = compute_totals(sim.particles());
-  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
-  const Totals end = compute_totals(sim.particles());
-  EXPECT_DOUBLE_EQ(sim.time(), end_time);
-  EXPECT_EQ(end.mass, start.mass);
-  EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);
+  const auto [sim, start] = run_example_to_its_end("demo.toml");
   const Particles& p = sim.particles();
   double steel_front = 0.0, plate_back = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -197,7 +195,7 @@ TEST(ExampleDemo, TheImpactRunsToItsEndTimeConservingMassAndEnergy) {
   }
   std::printf("demo impact at %.0f us: steel front at x = %.2f mm, plate back at %.2f mm, "
               "plastic work %.4g J/m, %ld steps\n",
-              1e6 * end_time, 1e3 * steel_front, 1e3 * plate_back, sim.plastic_work(), sim.step_count());
+              1e6 * sim.time(), 1e3 * steel_front, 1e3 * plate_back, sim.plastic_work(), sim.step_count());
   EXPECT_GT(steel_front, 0.016);
   EXPECT_GT(plate_back, 0.0235);
   EXPECT_GT(sim.plastic_work(), 0.1 * start.kinetic_energy);

@@ -1,14 +1,22 @@
-// Verification: the Steinberg-Guinan strength model (strength/steinberg_guinan.hpp) in a whole
-// run, the uniaxial-strain impact of examples/elastic_plastic_impact.toml (aluminium of Table I
-// at -200 m/s onto the wall).
+// Verification: the hardening strength models, Johnson-Cook (strength/johnson_cook.hpp) and
+// Steinberg-Guinan (strength/steinberg_guinan.hpp), in a whole run, the uniaxial-strain impact
+// of examples/elastic_plastic_impact.toml (aluminium of Table I at -200 m/s onto the wall).
+// Johnson-Cook:
+// - Without hardening, rate or thermal terms (B = C = 0, no m) Y = A exactly, so the run is
+//   the elastic-perfectly plastic one bit for bit.
+// - With work hardening, rate hardening and thermal softening (2024-T351 aluminium's B, n, C,
+//   m of Johnson & Cook 1983 on Table I's A): no particle's stress ever lies outside the flow
+//   stress Y(eps_p, epsdot, T) of its state, the plastic zone carries more than A, and total
+//   energy stays conserved to round-off with the plastic work of that Y.
+// Steinberg-Guinan:
 // - With no hardening, pressure or thermal terms Y = Y0 and G = G0 exactly: the run is the
 //   elastic-perfectly plastic one bit for bit.
 // - With 6061-T6's beta, n, Y_max, G'_p/G0 and G'_T/G0 (Steinberg, Cochran & Guinan 1980) on
-//   Table I's G0 and Y0: behind the plastic wave every particle that flows carries the closed-form
-//   flow stress of its own state (less one step's hardening), Y0 (1 + beta eps_p)^n (1 + (Y'_p/Y0) p eta^(-1/3) +
-//   (G'_T/G0)(T - T_ref)), evaluated here from the formula and not through the model; the
-//   pressure term lifts it above Y0; total energy stays conserved to round-off with the plastic
-//   work of that Y.
+//   Table I's G0 and Y0: behind the plastic wave every particle that flows carries the
+//   closed-form flow stress of its own state (less one step's hardening),
+//   Y0 (1 + beta eps_p)^n (1 + (Y'_p/Y0) p eta^(-1/3) + (G'_T/G0)(T - T_ref)), evaluated here
+//   from the formula and not through the model; the pressure term lifts it above Y0; total
+//   energy stays conserved to round-off with the plastic work of that Y.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,16 +46,57 @@ Simulation run(std::vector<std::string> overrides) {
   return sim;
 }
 
-TEST(SteinbergGuinan, WithoutItsTermsItIsThePaperSolidBitForBit) {
+// Without its hardening terms a model is the paper's elastic-perfectly plastic solid, bit for bit.
+class WithoutItsTerms : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WithoutItsTerms, AModelIsThePaperSolidBitForBit) {
   const Simulation paper = run({});
-  const Simulation sg = run({"material[0].strength.model=\"steinberg_guinan\""});
-  const Particles &a = paper.particles(), &b = sg.particles();
+  const Simulation model = run({fmt::format("material[0].strength.model=\"{}\"", GetParam())});
+  const Particles &a = paper.particles(), &b = model.particles();
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.u, b.u);
   EXPECT_EQ(a.deviatoric_xx, b.deviatoric_xx);
   EXPECT_EQ(a.plastic_strain, b.plastic_strain);
-  EXPECT_EQ(paper.plastic_work(), sg.plastic_work());
+  EXPECT_EQ(paper.plastic_work(), model.plastic_work());
+  EXPECT_GT(paper.plastic_work(), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(StrengthModels, WithoutItsTerms,
+                         ::testing::Values("johnson_cook", "steinberg_guinan"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(JohnsonCook, HardeningRaisesTheFlowStressAndEnergyIsConserved) {
+  const Problem problem = load_deck(kDeck, {"material[0].specific_heat=875.0"});
+  const double initial = compute_totals(problem.particles).kinetic_energy;
+  const Simulation sim = run({"material[0].specific_heat=875.0",
+                              "material[0].strength.model=\"johnson_cook\"",
+                              "material[0].strength.hardening_modulus=4.26e8",
+                              "material[0].strength.hardening_exponent=0.34",
+                              "material[0].strength.strain_rate_coefficient=0.015",
+                              "material[0].strength.thermal_softening_exponent=1.0",
+                              "material[0].strength.melt_temperature=775.0"});
+  const Particles& p = sim.particles();
+  const Material& al = sim.materials()[0];
+  double worst_excess = 0.0, strongest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double stress = std::sqrt(
+        1.5 * deviator_norm_squared(al.yield_criterion, p.deviatoric_xx[i], p.deviatoric_yy[i], p.deviatoric_xy[i]));
+    // The most the flow stress can be in this state: at the highest rate of the run
+    // (generous: 1e7 /s) and without softening.
+    const StrengthState hardest{p.density[i], p.pressure[i], p.internal_energy[i], p.plastic_strain[i], 1e7, 293.15};
+    worst_excess = std::max(worst_excess, stress / al.strength->yield_stress(hardest) - 1.0);
+    strongest = std::max(strongest, stress);
+  }
+  const Totals now = compute_totals(p);
+  const double energy_change = (now.total_energy - initial) / initial;
+  std::printf("Johnson-Cook 2024-T351 at 200 m/s, t = %.1f us: largest stress %.4g GPa (A = 0.3), "
+              "plastic work %.4g J/m, energy change %.2e\n",
+              1e6 * kEndTime, 1e-9 * strongest, sim.plastic_work(), energy_change);
+  EXPECT_LT(worst_excess, 1e-9);      // never beyond the flow stress
+  EXPECT_GT(strongest, 1.02 * 3.0e8);  // the plastic zone has hardened beyond A
+  EXPECT_GT(sim.plastic_work(), 0.0);
+  EXPECT_LT(std::abs(energy_change), 1e-12);
 }
 
 TEST(SteinbergGuinan, FlowingParticlesCarryTheClosedFormFlowStressOfTheirState) {
