@@ -39,10 +39,10 @@ struct SpallRun {
   long void_added = 0;
 };
 
-SpallRun run_spall(double spall_strength) {
-  const Problem problem = load_deck(
-      kSpallDeck, {"run.end_time=1.2e-6",
-                   "material[1].failure.spall_strength=" + std::to_string(spall_strength)});
+SpallRun run_spall(double spall_strength, std::vector<std::string> overrides = {}) {
+  overrides.push_back("run.end_time=1.2e-6");
+  overrides.push_back("material[1].failure.spall_strength=" + std::to_string(spall_strength));
+  const Problem problem = load_deck(kSpallDeck, overrides);
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   SpallRun run;
   run.start = compute_totals(sim.particles());
@@ -129,6 +129,17 @@ TEST(Spall, ASpallStrengthAboveTheTensionLeavesTheTargetWhole) {
   // Nothing parts: the release from the flyer's back reaches the rear face and brings it
   // almost to rest.
   EXPECT_LT(run.rear_minimum_after_peak, 0.15 * run.rear_peak);
+  expect_conserved(run);
+}
+
+// [void] open_cracks = false: the cracks stay as stretched cells. A flyer at 2 km/s then runs
+// through its spall (with void moving into the cracks its fragment field stops the run at 0.74
+// us: docs/method.md, "Spall"), conserving energy.
+TEST(Spall, WithoutCrackVoidAFastImpactSpallsAndConserves) {
+  const SpallRun run = run_spall(1.0e9, {"region[1].velocity=[2000.0, 0.0]", "void.open_cracks=false"});
+  std::printf("spall at 2 km/s without crack void: %ld failed, energy change %.2e\n", run.failed,
+              (run.end.total_energy - run.start.total_energy) / run.start.total_energy);
+  EXPECT_GT(run.failed, 0);
   expect_conserved(run);
 }
 

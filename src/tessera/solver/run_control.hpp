@@ -27,6 +27,9 @@ struct VoidControl {
   // and one larger than split_ratio times it is split in two (solver/void_population.hpp).
   double remove_fraction = 0.25;
   double split_ratio = 4.0;
+  // Whether void particles move into the cracks that open between spalled particles
+  // (VoidPopulation::open_cracks); without, a crack stays as stretched cells.
+  bool open_cracks = true;
 };
 
 struct RunControl {

@@ -114,7 +114,8 @@ double opening_speed(const Mesh& mesh, const Particles& particles, std::size_t f
 
 // A crack (docs/method.md, "Spall"): two material cells, one of them failed, separating
 // across their common face faster than across any other face of either, whose cells have both
-// grown beyond their volumes m / rho. A void particle halfway between them takes the opening;
+// grown beyond their volumes m / rho. A void particle at the midpoint of their face takes the
+// opening;
 // in one dimension, with the gap w between cells of width h, it leaves them the error
 // (h - w) / 4 each against w / 2 before, so it goes in once w > h / 3: once their excess areas
 // add up to a third of their mean volume.
@@ -156,7 +157,7 @@ long VoidPopulation::open_cracks(const Mesh& mesh, const Coordinates& coordinate
       continue;
     const double m_l = particles.mass[l], m_r = particles.mass[r];
     const double density = particles.density[source];
-    particles.add(0.5 * (particles.x[l] + particles.x[r]), 0.5 * (particles.y[l] + particles.y[r]),
+    particles.add(mesh.face_mid_x[f], mesh.face_mid_y[f],
                   (m_l * particles.u[l] + m_r * particles.u[r]) / (m_l + m_r),
                   (m_l * particles.v[l] + m_r * particles.v[r]) / (m_l + m_r),
                   density * (excess_l + excess_r), density, particles.internal_energy[source],
@@ -214,7 +215,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     particles.sound_speed.back() = particles.sound_speed[c];
     ++change.added;
   }
-  change.added += open_cracks(mesh, coordinates, particles);
+  if (control.open_cracks) change.added += open_cracks(mesh, coordinates, particles);
   std::size_t kept = 0;
   const std::size_t total = particles.size();
   for (std::size_t i = 0; i < total; ++i) {
