@@ -229,6 +229,56 @@ pressure = 0.0
   }
 }
 
+// Void graded radially around a 5 mm body: an annulus from 5 to 20 mm at spacing 0.25 mm with
+// growth 1.1. The rings widen by 1.1 each (the widths h g^i scaled to end at 20 mm), every
+// ring's points lie about its width apart along it, the innermost at about h, and the cells
+// add up to the annulus (mass density x pi (R1^2 - R0^2)); far fewer points than at h.
+TEST(ConcentricLattice, GradedRadiallyTheRingsWidenByTheGrowth) {
+  constexpr double kInner = 0.005, kOuter = 0.020, kSpacing = 0.00025, kGrowth = 1.1;
+  const Problem problem = load_text("graded_void", fmt::format(R"([run]
+end_time = 1e-6
+[domain]
+x_min = -0.021
+x_max = 0.021
+y_min = -0.021
+y_max = 0.021
+[[material]]
+name = "void"
+eos = "stiffened_gas"
+reference_density = 2785.0
+bulk_sound_speed = 5328.0
+gruneisen_gamma = 2.0
+hugoniot_slope = 1.338
+[[region]]
+material = "void"
+void = true
+shape = "annulus"
+centre = [0.0, 0.0]
+inner_radius = {}
+outer_radius = {}
+lattice = "concentric"
+spacing = {}
+spacing_growth = {}
+density = 2785.0
+internal_energy = 0.0
+)", kInner, kOuter, kSpacing, kGrowth));
+  const Particles& p = problem.particles;
+  EXPECT_NEAR(total_mass(problem, 0), 2785.0 * kPi * (kOuter * kOuter - kInner * kInner),
+              1e-12 * 2785.0 * kPi * kOuter * kOuter);
+  // The rings' radii, from the points.
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < p.size(); ++i) radii.push_back(std::hypot(p.x[i], p.y[i]));
+  std::sort(radii.begin(), radii.end());
+  radii.erase(std::unique(radii.begin(), radii.end(), [](double a, double b) { return b - a < 1e-9; }),
+              radii.end());
+  ASSERT_GE(radii.size(), 10u);
+  EXPECT_NEAR(radii[0] - kInner, 0.5 * kSpacing, 0.1 * kSpacing);  // the innermost ring at ~h
+  // Between the middle rings the gaps grow by the growth factor (the outermost is adjusted).
+  for (std::size_t k = 1; k + 2 < radii.size(); ++k)
+    EXPECT_NEAR((radii[k + 1] - radii[k]) / (radii[k] - radii[k - 1]), kGrowth, 1e-9) << k;
+  EXPECT_LT(static_cast<double>(p.size()), 0.2 * kPi * (kOuter * kOuter - kInner * kInner) / (kSpacing * kSpacing));
+}
+
 TEST(ConcentricLattice, NeedsARoundShape) {
   EXPECT_THROW(load_text("square_rings", R"([run]
 end_time = 1e-6

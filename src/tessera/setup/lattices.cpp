@@ -111,17 +111,30 @@ LatticeFill ring_lattice_points(const Annulus& annulus, const RingLattice& rings
   return fill;
 }
 
-LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing,
+LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing, double growth,
                                       const BoundingBox& window) {
   const double thickness = annulus.outer_radius - annulus.inner_radius;
-  const int n_rings = std::max(1, static_cast<int>(std::lround(thickness / spacing)));
-  const double ring_width = thickness / n_rings;
   LatticeFill fill;
-  for (int i = 0; i < n_rings; ++i) {
-    const double inner = annulus.inner_radius + i * ring_width;
-    const double radius = inner + 0.5 * ring_width;
-    const long n = std::max(3L, std::lround(2.0 * std::numbers::pi * radius / spacing));
-    add_ring(annulus, inner, inner + ring_width, n, 0.5 * (i % 2), window, fill);
+  if (growth == 1.0) {
+    const int n_rings = std::max(1, static_cast<int>(std::lround(thickness / spacing)));
+    const double ring_width = thickness / n_rings;
+    for (int i = 0; i < n_rings; ++i) {
+      const double inner = annulus.inner_radius + i * ring_width;
+      const double radius = inner + 0.5 * ring_width;
+      const long n = std::max(3L, std::lround(2.0 * std::numbers::pi * radius / spacing));
+      add_ring(annulus, inner, inner + ring_width, n, 0.5 * (i % 2), window, fill);
+    }
+    return fill;
+  }
+  // h (g^n - 1)/(g - 1) = R1 - R0 for n rings, rounded, then every width scaled to end at R1.
+  const int n_rings = std::max(
+      1, static_cast<int>(std::lround(std::log1p(thickness * (growth - 1.0) / spacing) / std::log(growth))));
+  const double scale = thickness * (growth - 1.0) / (spacing * (std::pow(growth, n_rings) - 1.0));
+  double inner = annulus.inner_radius, width = spacing * scale;
+  for (int i = 0; i < n_rings; ++i, inner += width, width *= growth) {
+    const double outer = i == n_rings - 1 ? annulus.outer_radius : inner + width;
+    const long n = std::max(3L, std::lround(2.0 * std::numbers::pi * 0.5 * (inner + outer) / (outer - inner)));
+    add_ring(annulus, inner, outer, n, 0.5 * (i % 2), window, fill);
   }
   return fill;
 }

@@ -60,8 +60,11 @@ LatticeFill ring_lattice_points(const Annulus& annulus, const RingLattice& rings
 // rings), ring i at the mid-radius r_i holding n_i = max(3, round(2 pi r_i / h)) points, so
 // that the points are about h apart along every ring (on a disc, n_i ~ 2 pi (i + 1/2)); odd
 // rings are turned by half their angular step. Each point's lattice cell is its share of its
-// ring's area.
-LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing,
+// ring's area. With growth g > 1 the rings are graded radially: ring i is g^i times as wide as
+// the innermost (as many rings as make the widths h, g h, g^2 h, ... add up closest to
+// R1 - R0, all scaled to end at R1), and its points are its width apart along it: around a
+// body the void coarsens outward.
+LatticeFill concentric_lattice_points(const Annulus& annulus, double spacing, double growth,
                                       const BoundingBox& window);
 
 }  // namespace tessera

@@ -25,7 +25,7 @@ LatticeFill region_lattice(const RegionGeometry& region, const BoundingBox& wind
                                 : Annulus{std::get<Circle>(region.shape).centre_x,
                                           std::get<Circle>(region.shape).centre_y, 0.0,
                                           std::get<Circle>(region.shape).radius};
-    return concentric_lattice_points(annulus, region.spacing, window);
+    return concentric_lattice_points(annulus, region.spacing, region.grading.growth, window);
   }
   const BoundingBox box = bounding_box(region.shape);
   if (region.lattice == Lattice::square && region.grading.growth != 1.0)

@@ -89,13 +89,21 @@ void read_rings(TableReader& region, RegionGeometry& geometry) {
   geometry.spacing = (annulus->outer_radius - annulus->inner_radius) / geometry.rings.n_rings;
 }
 
-// spacing_growth and grow_from: the graded square lattice.
+// spacing_growth and grow_from: the graded square lattice, or (without grow_from) the
+// concentric lattice graded radially outward.
 void read_grading(TableReader& region, RegionGeometry& geometry) {
   if (!region.has("spacing_growth")) return;
-  if (geometry.lattice != Lattice::square)
-    region.fail("spacing_growth", "needs lattice = 'square'");
+  if (geometry.lattice != Lattice::square && geometry.lattice != Lattice::concentric)
+    region.fail("spacing_growth", "needs lattice = 'square' (graded from an edge) or "
+                                  "'concentric' (graded outward from the inner radius)");
   geometry.grading.growth =
       region.require_number("spacing_growth", Range::closed(1.0, kMaxSpacingGrowth));
+  if (geometry.lattice == Lattice::concentric) {
+    if (region.has("grow_from"))
+      region.fail("grow_from", "a concentric lattice grows outward from its inner radius: remove "
+                               "the key");
+    return;
+  }
   geometry.grading.from = edge_of(region.require_string_choice("grow_from", kEdges));
 }
 
