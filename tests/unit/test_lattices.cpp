@@ -104,6 +104,26 @@ TEST(Lattices, GradedRowsGrowGeometricallyAwayFromTheirEdge) {
   EXPECT_GT(covered, 0.75);  // the gaps are the last row's and the ends of each row
 }
 
+// grow_from = "y_centre": rows grow both ways from the box's middle line y = 0.5, mirror images
+// of each other: row k on either side is h growth^k wide, its centre h (growth^k - 1)/(growth
+// - 1) + h growth^k / 2 from the line.
+TEST(Lattices, GradedRowsGrowBothWaysFromTheMiddleLine) {
+  const BoundingBox box{0.0, 1.0, 0.0, 1.0};
+  const double h = 0.01, growth = 1.2;
+  const LatticeFill fill = graded_lattice_points(h, {growth, BoxEdge::y_centre}, box, box);
+  std::size_t below = 0, above = 0;
+  for (std::size_t n = 0; n < fill.points.size(); ++n) {
+    const double step = std::sqrt(fill.cell_area[n]);
+    const double k = std::round(std::log(step / h) / std::log(growth));
+    EXPECT_NEAR(step, h * std::pow(growth, k), 1e-12);
+    const double offset = h * (std::pow(growth, k) - 1.0) / (growth - 1.0) + 0.5 * step;
+    EXPECT_NEAR(std::abs(fill.points[n].y - 0.5), offset, 1e-12);
+    (fill.points[n].y < 0.5 ? below : above) += 1;
+  }
+  EXPECT_EQ(below, above);
+  EXPECT_GT(below, 0u);
+}
+
 // The paper's shell (section 4.2, Table II): beryllium, R0 = 80 mm, R1 = 100 mm, 20 rings of
 // 256 particles, collapsing with u_r = u0 R0 / r (eq. 55), u0 = -417.1 m/s. Void-like
 // aluminium fills the box: rings of the same width inside and outside the shell (rotated so

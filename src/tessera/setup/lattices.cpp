@@ -50,29 +50,41 @@ std::vector<Point> lattice_points(Lattice lattice, double spacing, const Boundin
 
 LatticeFill graded_lattice_points(double spacing, const GradedSpacing& grading,
                                   const BoundingBox& box, const BoundingBox& window) {
-  const bool rows_along_x = grading.from == BoxEdge::y_min || grading.from == BoxEdge::y_max;
+  const bool rows_along_x = grading.from == BoxEdge::y_min || grading.from == BoxEdge::y_max ||
+                            grading.from == BoxEdge::y_centre;
+  const bool both_ways = grading.from == BoxEdge::x_centre || grading.from == BoxEdge::y_centre;
   const bool from_upper = grading.from == BoxEdge::x_max || grading.from == BoxEdge::y_max;
-  // Normal: away from the edge; tangential: along the rows, from the box's lower corner.
-  const double normal_extent = rows_along_x ? box.y_max - box.y_min : box.x_max - box.x_min;
+  // Normal: away from the edge (both ways from the middle line); tangential: along the rows,
+  // from the box's lower corner.
+  const double low = rows_along_x ? box.y_min : box.x_min, high = rows_along_x ? box.y_max : box.x_max;
+  const double normal_extent = both_ways ? 0.5 * (high - low) : high - low;
   const double tangential_min = rows_along_x ? box.x_min : box.y_min;
   const double tangential_max = rows_along_x ? box.x_max : box.y_max;
   const double window_min = rows_along_x ? window.x_min : window.y_min;
   LatticeFill fill;
-  double row_start = 0.0;  // distance of row k's near side from the edge
+  double row_start = 0.0;  // distance of row k's near side from the edge (or middle line)
   for (double step = spacing;; row_start += step, step *= grading.growth) {
     const double row_centre = row_start + 0.5 * step;
     if (row_centre > normal_extent - 0.25 * step) break;
-    const double normal = rows_along_x
-                              ? (from_upper ? box.y_max - row_centre : box.y_min + row_centre)
-                              : (from_upper ? box.x_max - row_centre : box.x_min + row_centre);
-    for (double i = first_index(window_min - tangential_min, step);; ++i) {
-      const double along = tangential_min + (i + 0.5) * step;
-      if (along > tangential_max - 0.25 * step) break;
-      const double x = rows_along_x ? along : normal;
-      const double y = rows_along_x ? normal : along;
-      if (!inside(window, x, y)) continue;
-      fill.points.push_back({x, y});
-      fill.cell_area.push_back(step * step);
+    double normals[2];
+    int n_normals = 1;
+    if (both_ways) {
+      normals[0] = 0.5 * (low + high) - row_centre;
+      normals[1] = 0.5 * (low + high) + row_centre;
+      n_normals = 2;
+    } else {
+      normals[0] = from_upper ? high - row_centre : low + row_centre;
+    }
+    for (int side = 0; side < n_normals; ++side) {
+      for (double i = first_index(window_min - tangential_min, step);; ++i) {
+        const double along = tangential_min + (i + 0.5) * step;
+        if (along > tangential_max - 0.25 * step) break;
+        const double x = rows_along_x ? along : normals[side];
+        const double y = rows_along_x ? normals[side] : along;
+        if (!inside(window, x, y)) continue;
+        fill.points.push_back({x, y});
+        fill.cell_area.push_back(step * step);
+      }
     }
   }
   return fill;

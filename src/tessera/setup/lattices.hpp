@@ -19,7 +19,9 @@ double lattice_cell_area(Lattice lattice, double spacing);
 std::vector<Point> lattice_points(Lattice lattice, double spacing, const BoundingBox& box,
                                   const BoundingBox& window);
 
-enum class BoxEdge { x_min, x_max, y_min, y_max };
+// Where graded rows start: an edge of the box, or its middle line (x_centre: the line x =
+// (x_min + x_max)/2, rows growing both ways from it).
+enum class BoxEdge { x_min, x_max, y_min, y_max, x_centre, y_centre };
 
 // A square lattice whose spacing grows geometrically away from one edge of the box: row k
 // (counted from that edge, k = 0, 1, ...) is h_k = h growth^k thick and holds square cells

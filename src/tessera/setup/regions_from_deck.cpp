@@ -16,7 +16,8 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kShapes = {"rectangle", "circle", "annulus", "polygon"};
 constexpr std::array<std::string_view, 4> kLattices = {"square", "hexagonal", "rings", "concentric"};
-constexpr std::array<std::string_view, 4> kEdges = {"x_min", "x_max", "y_min", "y_max"};
+constexpr std::array<std::string_view, 6> kEdges = {"x_min", "x_max", "y_min", "y_max", "x_centre",
+                                                   "y_centre"};
 constexpr double kMaxJitter = 0.4;  // keeps every jittered point inside its lattice cell
 constexpr double kMaxSpacingGrowth = 2.0;
 constexpr double kMaxParticlesPerRegion = 5e7;  // about 6 GB of particle state
@@ -74,6 +75,8 @@ Lattice lattice_of(const std::string& name) {
 BoxEdge edge_of(const std::string& name) {
   if (name == "x_min") return BoxEdge::x_min;
   if (name == "x_max") return BoxEdge::x_max;
+  if (name == "x_centre") return BoxEdge::x_centre;
+  if (name == "y_centre") return BoxEdge::y_centre;
   return name == "y_min" ? BoxEdge::y_min : BoxEdge::y_max;
 }
 
