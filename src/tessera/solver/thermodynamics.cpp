@@ -18,10 +18,9 @@ void update_equation_of_state(Particles& particles, const MaterialTable& materia
   }
 }
 
-long apply_tensile_failure(Particles& particles, const MaterialTable& materials) {
+void apply_tensile_failure(Particles& particles, const MaterialTable& materials) {
   const auto n = static_cast<long>(particles.size());
-  long failed_now = 0;
-#pragma omp parallel for schedule(static) reduction(+ : failed_now)
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Material& material = materials[particles.material[i]];
     if (particles.failed[i] || particles.is_void[i] || !material.failure) continue;
@@ -33,9 +32,7 @@ long apply_tensile_failure(Particles& particles, const MaterialTable& materials)
     particles.failed[i] = 1;
     particles.deviatoric_xx[i] = particles.deviatoric_yy[i] = particles.deviatoric_xy[i] = 0.0;
     particles.pressure[i] = std::max(particles.pressure[i], 0.0);
-    ++failed_now;
   }
-  return failed_now;
 }
 
 }  // namespace tessera

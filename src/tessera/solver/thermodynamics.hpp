@@ -11,7 +11,7 @@ void update_equation_of_state(Particles& particles, const MaterialTable& materia
 
 // Spall: the particles whose stress fails their material's criterion fail, once and for all:
 // their deviatoric stress goes to 0 and their pressure is floored at 0 (docs/method.md,
-// "Spall"). Returns how many failed now.
-long apply_tensile_failure(Particles& particles, const MaterialTable& materials);
+// "Spall").
+void apply_tensile_failure(Particles& particles, const MaterialTable& materials);
 
 }  // namespace tessera

@@ -103,8 +103,6 @@ long void_template(const Particles& particles) {
   return -1;
 }
 
-}  // namespace
-
 // The speed at which the two particles of face f separate along its normal.
 double opening_speed(const Mesh& mesh, const Particles& particles, std::size_t f) {
   const int l = mesh.face_left[f], r = mesh.face_right[f];
@@ -112,13 +110,14 @@ double opening_speed(const Mesh& mesh, const Particles& particles, std::size_t f
          (particles.v[r] - particles.v[l]) * mesh.face_normal_y[f];
 }
 
+}  // namespace
+
 // A crack (docs/method.md, "Spall"): two material cells, one of them failed, separating
 // across their common face faster than across any other face of either, whose cells have both
 // grown beyond their volumes m / rho. A void particle at the midpoint of their face takes the
-// opening;
-// in one dimension, with the gap w between cells of width h, it leaves them the error
-// (h - w) / 4 each against w / 2 before, so it goes in once w > h / 3: once their excess areas
-// add up to a third of their mean volume.
+// opening; in one dimension, with the gap w between cells of width h, it leaves them the error
+// (h - w) / 4 each against w / 2 before, so it goes in once w > h / 3: once their excess
+// areas add up to a third of their mean volume.
 long VoidPopulation::open_cracks(const Mesh& mesh, const Coordinates& coordinates,
                                  Particles& particles) {
   const long source = void_template(particles);
