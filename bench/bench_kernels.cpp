@@ -60,18 +60,37 @@ void BM_BareCgalInsertion(benchmark::State& state) {
 }
 BENCHMARK(BM_BareCgalInsertion)->Unit(benchmark::kMillisecond);
 
+// Arg 0: each rebuild of new particles (fresh triangulations); Arg 1: of the same particles
+// moved back and forth by up to 5 % of the spacing, as between two rebuilds of a run (the
+// triangulation repaired by flips). Both warm: the builder's arrays have their size.
 void BM_MeshRebuild(benchmark::State& state) {
+  const bool same_particles = state.range(0) == 1;
   const Particles p = jittered_lattice();
+  Particles other = p;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> nudge(-0.05, 0.05);
+  const double h = kBox.width() / kNx;
+  for (std::size_t i = 0; i < other.size(); ++i) {
+    other.x[i] += nudge(rng) * h;
+    other.y[i] += nudge(rng) * h;
+    if (!same_particles) other.id[i] += static_cast<long>(p.size());
+  }
   Mesh mesh;
   PointPositions points;
   VoronoiMeshBuilder builder;
+  builder.build(p, kBox, mesh, points);
+  bool odd = false;
+  long repaired = 0;
   for (auto _ : state) {
-    builder.build(p, kBox, mesh, points);
+    odd = !odd;
+    builder.build(odd ? other : p, kBox, mesh, points);
+    repaired += builder.last_build_repaired() ? 1 : 0;
     benchmark::DoNotOptimize(mesh.cell_area.data());
   }
   per_particle(state, p.size());
+  state.counters["repaired_share"] = static_cast<double>(repaired) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_MeshRebuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeshRebuild)->Arg(0)->Arg(1)->ArgName("same_particles")->Unit(benchmark::kMillisecond);
 
 void BM_HydroOperator(benchmark::State& state) {
   auto eos = std::make_shared<IdealGas>(1.4);

@@ -1,5 +1,5 @@
 #pragma once
-// The Voronoi mesh as plain arrays (DESIGN: CGAL stays inside mesh/voronoi_builder.cpp).
+// The Voronoi mesh as plain arrays (CGAL stays inside mesh/delaunay_triangulation.cpp).
 //
 // Points 0..n_cells-1 are the particles, one cell each. Points n_cells..n_points-1 are ghosts,
 // images of particles across the box's sides (docs/method.md, "Boundaries"); ghosts have no

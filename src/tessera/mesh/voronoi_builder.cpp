@@ -1,31 +1,26 @@
 #include "tessera/mesh/voronoi_builder.hpp"
 
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
+#include "tessera/mesh/delaunay_triangulation.hpp"
 #include "tessera/mesh/geometry.hpp"
 
 namespace tessera {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;  // point index
-using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;      // triangle index
-using Delaunay = CGAL::Delaunay_triangulation_2<
-    Kernel, CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>>;
-using Point = Kernel::Point_2;
+// Corners of a triangle counter-clockwise: the next and the previous (CGAL's ccw and cw).
+constexpr int next_corner(int j) { return j == 2 ? 0 : j + 1; }
+constexpr int previous_corner(int j) { return j == 0 ? 2 : j - 1; }
 
 // A Voronoi edge shorter than this fraction of its Delaunay edge is a co-circular artefact.
 constexpr double kDegenerateEdgeFraction = 1e-9;
@@ -102,9 +97,12 @@ void add_ghost(Mesh& mesh, int source, const AxisImage* x, const AxisImage* y) {
 
 // The images of every particle within `band` of a side: mirrors across walls and outflows,
 // translations across periodic pairs, and the products of the two axes' images at the corners
-// (docs/method.md, "Boundaries").
-void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh) {
+// (docs/method.md, "Boundaries"). Each ghost is named by a key, 8 x its source + which of the
+// source's (up to eight) images it is: ascending, and the same for the same image next time.
+void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh,
+                 std::vector<long>& keys) {
   clear_ghosts(mesh);
+  keys.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool near_x[2] = {p.x[i] - d.x_min < band, d.x_max - p.x[i] < band};
     const bool near_y[2] = {p.y[i] - d.y_min < band, d.y_max - p.y[i] < band};
@@ -114,11 +112,21 @@ void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh) {
                                    image_across(d, Side::y_max, d.y_max, d.height(), false)};
     const int s = static_cast<int>(i);
     // (This order of the images keeps the triangulation of co-circular lattices as it was.)
+    const long key = 8L * s;
     for (int a = 0; a < 2; ++a) {
-      if (near_x[a]) add_ghost(mesh, s, &x_images[a], nullptr);
-      if (near_y[a]) add_ghost(mesh, s, nullptr, &y_images[a]);
+      if (near_x[a]) {
+        add_ghost(mesh, s, &x_images[a], nullptr);
+        keys.push_back(key + 4 * a);
+      }
+      if (near_y[a]) {
+        add_ghost(mesh, s, nullptr, &y_images[a]);
+        keys.push_back(key + 4 * a + 1);
+      }
       for (int b = 0; b < 2; ++b)
-        if (near_x[a] && near_y[b]) add_ghost(mesh, s, &x_images[a], &y_images[b]);
+        if (near_x[a] && near_y[b]) {
+          add_ghost(mesh, s, &x_images[a], &y_images[b]);
+          keys.push_back(key + 4 * a + 2 + b);
+        }
     }
   }
 }
@@ -167,41 +175,61 @@ class Builder {
   // One attempt with the given ghost band; false when some real cell is not closed inside the
   // box (the band was too thin).
   bool attempt(double band);
+  TriangulationKind last_kind() const { return kind_; }
 
  private:
-  bool triangulate();
+  bool triangulate(double band);
   void merge_degenerate_vertices();
-  void clear_vertices();
-  int vertex_of(int triangle);
-  void make_faces();
+  void number_vertices_and_faces();
+  void fill_vertices();
   bool cells_inside_box(double band) const;
+  // The corner of triangle t that is point p (p is one of its corners).
+  int corner_index(int t, int p) const {
+    const int* c = &tri_.corner[3 * static_cast<std::size_t>(t)];
+    return c[0] == p ? 0 : c[1] == p ? 1 : 2;
+  }
+  // The edge of triangle t shared with its neighbour u.
+  int edge_towards(int t, int u) const {
+    const int* n = &tri_.neighbour[3 * static_cast<std::size_t>(t)];
+    return n[0] == u ? 0 : n[1] == u ? 1 : 2;
+  }
+  // An order of the points that does not depend on how the ghosts were numbered: the
+  // particles by index, then the ghosts by key.
+  long rank(int point) const {
+    const auto n = static_cast<long>(mesh_->n_cells);
+    return point < n ? point : n + ghost_key_[static_cast<std::size_t>(point - n)];
+  }
+  int vertex_id(int triangle);
 
   // The problem being meshed, bound for one build.
   const Particles* particles_ = nullptr;
   const Domain* domain_ = nullptr;
   Mesh* mesh_ = nullptr;
   PointPositions* points_ = nullptr;
-  Delaunay dt_;
-  std::vector<std::pair<Point, int>> input_;
-  std::vector<Delaunay::Vertex_handle> handle_;  // per point
-  std::vector<Delaunay::Face_handle> triangles_;
-  std::vector<double> centre_x_, centre_y_;      // circumcentre per triangle
+  DelaunayTriangulation triangulation_;
+  TriangulationKind kind_ = TriangulationKind::fresh;
+  TriangleArrays tri_;
+  std::vector<long> ghost_key_;
+  std::vector<std::uint8_t> degenerate_edge_;  // 3 per triangle
   UnionFind merged_;
-  std::vector<int> vertex_of_triangle_;
-  std::vector<int> face_of_edge_;  // 3 per triangle: mesh face across edge i, or -1
+  std::vector<int> representative_;      // per merged root: the triangle that places its vertex
+  std::vector<int> vertex_of_triangle_;  // per merged root: its Voronoi vertex, or -1
+  std::vector<int> vertex_triangle_;     // per Voronoi vertex: its representative triangle
+  std::vector<int> face_of_edge_;        // 3 per triangle: mesh face across edge i, or -1
+  std::vector<std::pair<int, int>> walk_;  // one cell's (triangle, corner) ring
   double spacing_ = 0.0;
 };
 
 bool Builder::attempt(double band) {
   const auto n = particles_->size();
   mesh_->n_cells = n;
-  make_ghosts(*particles_, *domain_, band, *mesh_);
+  make_ghosts(*particles_, *domain_, band, *mesh_, ghost_key_);
   update_point_positions(*particles_, *mesh_, *points_);
   spacing_ = std::sqrt(domain_->area() / static_cast<double>(n));
-  if (!triangulate()) return false;
+  if (!triangulate(band)) return false;
   merge_degenerate_vertices();
-  clear_vertices();
-  make_faces();
+  number_vertices_and_faces();
+  fill_vertices();
   if (!compute_face_and_cell_geometry(*points_, *mesh_)) {
     // Name the first cell that came out inverted: its particle and where.
     std::string where;
@@ -224,134 +252,168 @@ bool Builder::attempt(double band) {
   return cells_inside_box(band);
 }
 
-bool Builder::triangulate() {
-  const auto n_points = mesh_->n_points();
-  input_.resize(n_points);
-  for (std::size_t i = 0; i < n_points; ++i)
-    input_[i] = {Point(points_->x[i], points_->y[i]), static_cast<int>(i)};
-  dt_.clear();
-  dt_.insert(input_.begin(), input_.end());
-  if (dt_.number_of_vertices() != n_points)
-    throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
-  handle_.assign(n_points, Delaunay::Vertex_handle());
-  for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v)
-    handle_[v->info()] = v;
-  triangles_.clear();
-  centre_x_.clear();
-  centre_y_.clear();
-  for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) {
-    f->info() = static_cast<int>(triangles_.size());
-    triangles_.push_back(f);
-    const Point c = dt_.circumcenter(f);
-    centre_x_.push_back(c.x());
-    centre_y_.push_back(c.y());
+// The triangulation of particles and ghosts (repaired from the last one when it can be). No
+// particle may touch the frame far outside: its cell would not be closed by ghosts.
+bool Builder::triangulate(double band) {
+  kind_ = triangulation_.triangulate(*points_, particles_->id, ghost_key_, *domain_, band, tri_);
+  const auto n_triangles = static_cast<long>(tri_.size());
+  const int n_cells = static_cast<int>(mesh_->n_cells);
+  bool closed = true;
+#pragma omp parallel for schedule(static) reduction(&& : closed)
+  for (long t = 0; t < n_triangles; ++t) {
+    const int* c = &tri_.corner[3 * t];
+    // The smallest index comes first: a frame point, if the triangle has one.
+    closed = closed && !(c[0] < 0 && ((c[1] >= 0 && c[1] < n_cells) || (c[2] >= 0 && c[2] < n_cells)));
   }
-  // Every real point must be surrounded by finite triangles: none may lie on the convex hull.
-  auto hull = dt_.incident_vertices(dt_.infinite_vertex()), done = hull;
-  do {
-    if (static_cast<std::size_t>(hull->info()) < mesh_->n_cells) return false;
-  } while (++hull != done);
-  return true;
+  return closed;
 }
 
 // Co-circular points (square lattices) give triangles with one circumcentre: merge them into
-// one Voronoi vertex so no zero-length face is made.
+// one Voronoi vertex so no zero-length face is made. The edges are tested in threads; the
+// merging is serial. Each merged set's vertex is placed by its triangle with the smallest
+// corners, so it does not depend on how CGAL stored the triangles.
 void Builder::merge_degenerate_vertices() {
-  merged_.reset(static_cast<int>(triangles_.size()));
-  for (auto e = dt_.finite_edges_begin(); e != dt_.finite_edges_end(); ++e) {
-    const auto f = e->first;
-    const int i = e->second;
-    const auto g = f->neighbor(i);
-    if (dt_.is_infinite(f) || dt_.is_infinite(g)) continue;
-    const auto va = f->vertex(Delaunay::cw(i)), vb = f->vertex(Delaunay::ccw(i));
-    if (static_cast<std::size_t>(va->info()) >= mesh_->n_cells &&
-        static_cast<std::size_t>(vb->info()) >= mesh_->n_cells)
-      continue;  // between two ghosts: no face of a real cell
-    const double ex = va->point().x() - vb->point().x(), ey = va->point().y() - vb->point().y();
-    const double dx = centre_x_[f->info()] - centre_x_[g->info()];
-    const double dy = centre_y_[f->info()] - centre_y_[g->info()];
-    if (dx * dx + dy * dy < kDegenerateEdgeFraction * kDegenerateEdgeFraction * (ex * ex + ey * ey))
-      merged_.unite(f->info(), g->info());
+  const auto n_triangles = static_cast<long>(tri_.size());
+  const auto n_cells = static_cast<int>(mesh_->n_cells);
+  degenerate_edge_.assign(3 * n_triangles, 0);
+  bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (long t = 0; t < n_triangles; ++t) {
+    for (int i = 0; i < 3; ++i) {
+      const int g = tri_.neighbour[3 * t + i];
+      if (g < t) continue;  // beyond the frame, or tested from the other side
+      const int va = tri_.corner[3 * t + previous_corner(i)], vb = tri_.corner[3 * t + next_corner(i)];
+      if (va < 0 || vb < 0) continue;                // the frame
+      if (va >= n_cells && vb >= n_cells) continue;  // between two ghosts: no face of a real cell
+      const double ex = points_->x[va] - points_->x[vb], ey = points_->y[va] - points_->y[vb];
+      const double dx = tri_.centre_x[t] - tri_.centre_x[g];
+      const double dy = tri_.centre_y[t] - tri_.centre_y[g];
+      if (dx * dx + dy * dy < kDegenerateEdgeFraction * kDegenerateEdgeFraction * (ex * ex + ey * ey)) {
+        degenerate_edge_[3 * t + i] = 1;
+        any = true;
+      }
+    }
+  }
+  merged_.reset(static_cast<int>(n_triangles));
+  representative_.resize(n_triangles);
+  std::iota(representative_.begin(), representative_.end(), 0);
+  if (!any) return;
+  for (long e = 0; e < 3 * n_triangles; ++e)
+    if (degenerate_edge_[e]) merged_.unite(static_cast<int>(e / 3), tri_.neighbour[e]);
+  const auto corners = [&](long t) {
+    const int* c = &tri_.corner[3 * t];
+    return std::make_tuple(c[0], c[1], c[2]);
+  };
+  for (long t = 0; t < n_triangles; ++t) {
+    const int root = merged_.find(static_cast<int>(t));
+    if (corners(t) < corners(representative_[root])) representative_[root] = static_cast<int>(t);
   }
 }
 
-void Builder::clear_vertices() {
-  mesh_->vertex_x.clear();
-  mesh_->vertex_y.clear();
-  mesh_->vertex_point.clear();
-  mesh_->vertex_weight.clear();
-  mesh_->vertex_constraint.clear();
-  vertex_of_triangle_.assign(triangles_.size(), -1);
-}
-
-// The Voronoi vertex of a (merged) triangle, made on first use: its circumcentre, snapped onto
-// a wall it lies on, with its barycentric coordinates in the triangle for later motion.
-int Builder::vertex_of(int triangle) {
+// The Voronoi vertex of a (merged) triangle, numbered on first use.
+int Builder::vertex_id(int triangle) {
   const int root = merged_.find(triangle);
-  if (vertex_of_triangle_[root] >= 0) return vertex_of_triangle_[root];
-  const int id = static_cast<int>(mesh_->vertex_x.size());
-  vertex_of_triangle_[root] = id;
-  const double snap = kWallSnapFraction * spacing_;
-  double x = centre_x_[root], y = centre_y_[root];
-  // A periodic seam is no side: its vertices move freely.
-  const bool on_x = !domain_->periodic_x() &&
-                    (std::abs(x - domain_->x_min) < snap || std::abs(x - domain_->x_max) < snap);
-  const bool on_y = !domain_->periodic_y() &&
-                    (std::abs(y - domain_->y_min) < snap || std::abs(y - domain_->y_max) < snap);
-  if (on_x) x = std::abs(x - domain_->x_min) < snap ? domain_->x_min : domain_->x_max;
-  if (on_y) y = std::abs(y - domain_->y_min) < snap ? domain_->y_min : domain_->y_max;
-  mesh_->vertex_x.push_back(x);
-  mesh_->vertex_y.push_back(y);
-  mesh_->vertex_constraint.push_back(on_x && on_y ? VertexConstraint::corner
-                                    : on_x       ? VertexConstraint::on_x_wall
-                                    : on_y       ? VertexConstraint::on_y_wall
-                                                 : VertexConstraint::free);
-  const auto t = triangles_[root];
-  int corner[3];
-  for (int j = 0; j < 3; ++j) corner[j] = t->vertex(j)->info();
-  double w[3];
-  barycentric(*points_, corner[0], corner[1], corner[2], centre_x_[root], centre_y_[root], w);
-  for (int j = 0; j < 3; ++j) {
-    mesh_->vertex_point.push_back(corner[j]);
-    mesh_->vertex_weight.push_back(w[j]);
+  if (vertex_of_triangle_[root] < 0) {
+    vertex_of_triangle_[root] = static_cast<int>(vertex_triangle_.size());
+    vertex_triangle_.push_back(representative_[root]);
   }
-  return id;
+  return vertex_of_triangle_[root];
 }
 
-// Walks each real point's triangles counter-clockwise; consecutive triangles f_k, f_k+1 share
-// the Delaunay edge (v, w) whose dual Voronoi edge runs from vertex(f_k) to vertex(f_k+1).
-void Builder::make_faces() {
+// Walks each real point's triangles counter-clockwise; consecutive triangles t_k, t_k+1 share
+// the Delaunay edge (i, w) whose dual Voronoi edge runs from vertex(t_k) to vertex(t_k+1). The
+// walk starts at the face towards the lowest-ranked neighbour, and faces and vertices are
+// numbered in the order the walks first meet them: the mesh is a function of the points alone.
+void Builder::number_vertices_and_faces() {
   mesh_->face_left.clear();
   mesh_->face_right.clear();
   mesh_->face_vertex_a.clear();
   mesh_->face_vertex_b.clear();
   mesh_->cell_faces.clear();
   mesh_->cell_face_offset.assign(1, 0);
-  face_of_edge_.assign(3 * triangles_.size(), -1);
-  for (std::size_t i = 0; i < mesh_->n_cells; ++i) {
-    const auto v = handle_[i];
-    auto fc = dt_.incident_faces(v), done = fc;
+  vertex_triangle_.clear();
+  vertex_of_triangle_.assign(tri_.size(), -1);
+  face_of_edge_.assign(3 * tri_.size(), -1);
+  for (std::size_t n = 0; n < mesh_->n_cells; ++n) {
+    const int i = static_cast<int>(n);
+    // The ring of triangles around i, and where to start it.
+    walk_.clear();
+    const int first = tri_.point_triangle[n];
+    int t = first;
+    std::size_t start = 0;
+    long lowest = 0;
+    bool found = false;
     do {
-      const auto f = Delaunay::Face_handle(fc);
-      const auto next = f->neighbor(Delaunay::ccw(f->index(v)));
-      const int a = vertex_of(f->info());
-      const int b = vertex_of(next->info());
-      if (a == b) continue;  // degenerate edge, merged away
-      const int slot = 3 * f->info() + Delaunay::ccw(f->index(v));
+      const int k = corner_index(t, i);
+      const int next = tri_.neighbour[3 * t + next_corner(k)];
+      if (merged_.find(t) != merged_.find(next)) {
+        const long r = rank(tri_.corner[3 * t + previous_corner(k)]);
+        if (!found || r < lowest) {
+          found = true;
+          lowest = r;
+          start = walk_.size();
+        }
+      }
+      walk_.emplace_back(t, k);
+      t = next;
+    } while (t != first);
+    const std::size_t m = walk_.size();
+    for (std::size_t s = 0; s < m; ++s) {
+      const auto [tri, k] = walk_[(start + s) % m];
+      const int slot = 3 * tri + next_corner(k);
+      const int next = tri_.neighbour[slot];
+      const int a = vertex_id(tri);
+      const int b = vertex_id(next);
+      if (a == b) continue;  // a degenerate edge, merged away
       int face = face_of_edge_[slot];
       if (face < 0) {
-        const int w = f->vertex(Delaunay::cw(f->index(v)))->info();
         face = static_cast<int>(mesh_->face_left.size());
-        mesh_->face_left.push_back(static_cast<int>(i));
-        mesh_->face_right.push_back(w);
+        mesh_->face_left.push_back(i);
+        mesh_->face_right.push_back(tri_.corner[3 * tri + previous_corner(k)]);
         mesh_->face_vertex_a.push_back(a);
         mesh_->face_vertex_b.push_back(b);
         face_of_edge_[slot] = face;
-        face_of_edge_[3 * next->info() + next->index(f)] = face;
+        face_of_edge_[3 * next + edge_towards(next, tri)] = face;
       }
       mesh_->cell_faces.push_back(face);
-    } while (++fc != done);
+    }
     mesh_->cell_face_offset.push_back(static_cast<int>(mesh_->cell_faces.size()));
+  }
+}
+
+// Each Voronoi vertex: its triangle's circumcentre, snapped onto a wall it lies on, with its
+// barycentric coordinates in the triangle for the motion between rebuilds.
+void Builder::fill_vertices() {
+  const auto n_vertices = static_cast<long>(vertex_triangle_.size());
+  mesh_->vertex_x.resize(n_vertices);
+  mesh_->vertex_y.resize(n_vertices);
+  mesh_->vertex_constraint.resize(n_vertices);
+  mesh_->vertex_point.resize(3 * n_vertices);
+  mesh_->vertex_weight.resize(3 * n_vertices);
+  const double snap = kWallSnapFraction * spacing_;
+  const Domain& d = *domain_;
+#pragma omp parallel for schedule(static)
+  for (long v = 0; v < n_vertices; ++v) {
+    const int t = vertex_triangle_[v];
+    double x = tri_.centre_x[t], y = tri_.centre_y[t];
+    // A periodic seam is no side: its vertices move freely.
+    const bool on_x = !d.periodic_x() && (std::abs(x - d.x_min) < snap || std::abs(x - d.x_max) < snap);
+    const bool on_y = !d.periodic_y() && (std::abs(y - d.y_min) < snap || std::abs(y - d.y_max) < snap);
+    if (on_x) x = std::abs(x - d.x_min) < snap ? d.x_min : d.x_max;
+    if (on_y) y = std::abs(y - d.y_min) < snap ? d.y_min : d.y_max;
+    mesh_->vertex_x[v] = x;
+    mesh_->vertex_y[v] = y;
+    mesh_->vertex_constraint[v] = on_x && on_y ? VertexConstraint::corner
+                                  : on_x       ? VertexConstraint::on_x_wall
+                                  : on_y       ? VertexConstraint::on_y_wall
+                                               : VertexConstraint::free;
+    const int* corner = &tri_.corner[3 * t];
+    double w[3];
+    barycentric(*points_, corner[0], corner[1], corner[2], tri_.centre_x[t], tri_.centre_y[t], w);
+    for (int j = 0; j < 3; ++j) {
+      mesh_->vertex_point[3 * v + j] = corner[j];
+      mesh_->vertex_weight[3 * v + j] = w[j];
+    }
   }
 }
 
@@ -381,6 +443,9 @@ bool Builder::cells_inside_box(double band) const {
 
 struct VoronoiMeshBuilder::Workspace {
   Builder builder;
+  // The ghost band of the last build and its particle count: the next build starts there.
+  double band = 0.0;
+  std::size_t n_particles = 0;
 };
 
 VoronoiMeshBuilder::VoronoiMeshBuilder() : workspace_(std::make_unique<Workspace>()) {}
@@ -396,11 +461,22 @@ void VoronoiMeshBuilder::build(const Particles& particles, const Domain& domain,
   builder.bind(particles, domain, mesh, points);
   const double spacing = std::sqrt(domain.area() / static_cast<double>(particles.size()));
   const double widest = std::max(domain.width(), domain.height());
-  for (double band = kInitialBandSpacings * spacing;; band *= 2.0) {
-    if (builder.attempt(band)) return;
+  const double first_band = workspace_->n_particles == particles.size() && workspace_->band > 0.0
+                                ? workspace_->band
+                                : kInitialBandSpacings * spacing;
+  for (double band = first_band;; band *= 2.0) {
+    if (builder.attempt(band)) {
+      workspace_->band = band;
+      workspace_->n_particles = particles.size();
+      return;
+    }
     if (band > widest)
       throw PhysicsError("could not close the Voronoi cells inside the domain walls");
   }
+}
+
+bool VoronoiMeshBuilder::last_build_repaired() const {
+  return workspace_->builder.last_kind() == TriangulationKind::repaired;
 }
 
 void build_voronoi_mesh(const Particles& particles, const Domain& domain, Mesh& mesh,

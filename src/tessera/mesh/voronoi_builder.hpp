@@ -1,6 +1,6 @@
 #pragma once
 // Builds the Voronoi mesh of the particles inside the box (paper section 3.1; docs/method.md,
-// "Boundaries" and "Degenerate lattices"). The only translation unit that sees CGAL.
+// "Boundaries" and "Degenerate lattices").
 #include <memory>
 
 #include "tessera/core/domain.hpp"
@@ -22,8 +22,11 @@ namespace tessera {
 void build_voronoi_mesh(const Particles& particles, const Domain& domain, Mesh& mesh,
                         PointPositions& points);
 
-// The same, keeping the triangulation's and the builder's work arrays from one rebuild to the
-// next, for the time loop.
+// The same, keeping the triangulation and the builder's work arrays from one rebuild to the
+// next, for the time loop: when the particles are the same ones, moved, the last Delaunay
+// triangulation is repaired by edge flips rather than built again (mesh/delaunay_triangulation.hpp),
+// and the mesh is the same, bit for bit, as a fresh build's. The ghost band starts where the
+// last build's ended.
 class VoronoiMeshBuilder {
  public:
   VoronoiMeshBuilder();
@@ -31,6 +34,8 @@ class VoronoiMeshBuilder {
   VoronoiMeshBuilder(VoronoiMeshBuilder&&) noexcept;
   VoronoiMeshBuilder& operator=(VoronoiMeshBuilder&&) noexcept;
   void build(const Particles& particles, const Domain& domain, Mesh& mesh, PointPositions& points);
+  // Whether the last build repaired the triangulation before it (else it was made afresh).
+  bool last_build_repaired() const;
 
  private:
   struct Workspace;

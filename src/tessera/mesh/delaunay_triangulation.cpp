@@ -1,0 +1,322 @@
+#include "tessera/mesh/delaunay_triangulation.hpp"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+#include "tessera/core/error.hpp"
+
+namespace tessera {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;  // point index
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;      // triangle index
+using Delaunay = CGAL::Delaunay_triangulation_2<
+    Kernel, CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>>;
+using Point = Kernel::Point_2;
+using FaceHandle = Delaunay::Face_handle;
+using VertexHandle = Delaunay::Vertex_handle;
+
+constexpr int kFramePoints = 4;
+// Rounds of holding back the corners of triangles that would turn over, before giving up.
+constexpr int kHoldPasses = 8;
+
+}  // namespace
+
+struct DelaunayTriangulation::State {
+  Delaunay dt;
+  std::vector<std::pair<Point, int>> input;
+  // Of the last triangulation: what named its points, its frame, a handle per point.
+  std::vector<long> real_ids, ghost_keys;
+  double frame[4] = {0.0, 0.0, 0.0, 0.0};
+  std::vector<VertexHandle> handle;
+  std::vector<FaceHandle> triangles;  // the finite triangles, in the order of out's arrays
+  std::vector<double> last_x, last_y;  // the points' positions
+  bool valid = false;
+  // Repair work arrays.
+  std::vector<VertexHandle> new_handle;
+  std::vector<int> new_index;  // per point of the last triangulation: its index now, or -1
+  std::vector<std::uint8_t> held;      // per point: moved at the end, one by one
+  std::vector<std::uint8_t> inverted;  // per triangle of the last triangulation
+  std::vector<std::uint8_t> moved;     // per point of the last triangulation: it moved since
+  // Whether point `last_index` of the last triangulation moved (a held point counts: it will).
+  bool moved_point(int last_index) const { return last_index >= 0 && moved[last_index] != 0; }
+  std::vector<VertexHandle> leaving;
+  std::vector<int> arriving;
+  std::vector<std::uint8_t> flip_edge;
+  std::vector<std::pair<FaceHandle, int>> to_test;
+
+  void frame_points(const Domain& box, double margin, double out[4]) const;
+  void build_fresh(const PointPositions& points, const double frame_box[4]);
+  bool repair(const PointPositions& points, std::size_t n_real, std::span<const long> ghost_keys,
+              const TriangleArrays& last);
+  bool restore_delaunay(const PointPositions& points, const TriangleArrays& last);
+  Point position(const PointPositions& points, int last_index) const;
+  void copy_out(std::size_t n_points, TriangleArrays& out);
+};
+
+// A square frame centred on the box, ten times its size plus the ghosts' margin.
+void DelaunayTriangulation::State::frame_points(const Domain& box, double margin,
+                                                double out[4]) const {
+  const double half = 10.0 * std::max(box.width(), box.height()) + 2.0 * margin;
+  const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
+  out[0] = cx - half;
+  out[1] = cx + half;
+  out[2] = cy - half;
+  out[3] = cy + half;
+}
+
+void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
+                                               const double frame_box[4]) {
+  const std::size_t n = points.x.size();
+  input.resize(n + kFramePoints);
+  for (std::size_t i = 0; i < n; ++i) input[i] = {Point(points.x[i], points.y[i]), static_cast<int>(i)};
+  for (int k = 0; k < kFramePoints; ++k)
+    input[n + k] = {Point(frame_box[k & 1], frame_box[2 + (k >> 1)]), -1 - k};
+  dt.clear();
+  dt.insert(input.begin(), input.end());
+  if (dt.number_of_vertices() != n + kFramePoints)
+    throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
+  handle.assign(n, VertexHandle());
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    if (v->info() >= 0) handle[v->info()] = v;
+}
+
+// Moves the last triangulation's points to their new places, removes the ghosts that left and
+// inserts the ones that came, and flips edges back to Delaunay. False (the triangulation is
+// then no longer usable) when a triangle turned over or a flip would be ill-posed.
+bool DelaunayTriangulation::State::repair(const PointPositions& points, std::size_t n_real,
+                                          std::span<const long> new_ghost_keys,
+                                          const TriangleArrays& last) {
+  const std::size_t n = points.x.size();
+  // Match the ghosts by their keys, both lists ascending.
+  new_handle.assign(n, VertexHandle());
+  new_index.resize(handle.size());
+  for (std::size_t i = 0; i < n_real; ++i) {
+    new_handle[i] = handle[i];
+    new_index[i] = static_cast<int>(i);
+  }
+  leaving.clear();
+  arriving.clear();
+  std::size_t a = 0, b = 0;
+  const std::size_t n_old = ghost_keys.size(), n_new = new_ghost_keys.size();
+  while (a < n_old || b < n_new) {
+    if (b == n_new || (a < n_old && ghost_keys[a] < new_ghost_keys[b])) {
+      new_index[n_real + a] = -1;
+      leaving.push_back(handle[n_real + a++]);
+    } else if (a == n_old || new_ghost_keys[b] < ghost_keys[a]) {
+      arriving.push_back(static_cast<int>(n_real + b++));
+    } else {
+      new_index[n_real + a] = static_cast<int>(n_real + b);
+      new_handle[n_real + b++] = handle[n_real + a++];
+    }
+  }
+  // Every triangle must still turn counter-clockwise. Where one would turn over, its corners
+  // are held where they were (and moved one by one at the end, as CGAL removes and inserts a
+  // point), until none would; the leaving ghosts stay where they were. The tests read the last
+  // triangulation's flat arrays, not CGAL's linked faces.
+  held.assign(n, 0);
+  const auto n_last = static_cast<long>(handle.size());
+  moved.resize(n_last);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < n_last; ++p) {
+    const int now = new_index[p];
+    moved[p] = now >= 0 && (points.x[now] != last_x[p] || points.y[now] != last_y[p]);
+  }
+  const auto n_triangles = static_cast<long>(triangles.size());
+  inverted.assign(n_triangles, 0);
+  for (int pass = 0;; ++pass) {
+    bool upright = true;
+#pragma omp parallel for schedule(static) reduction(&& : upright)
+    for (long t = 0; t < n_triangles; ++t) {
+      const int* c = &last.corner[3 * t];
+      const bool ok = !(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2])) ||
+                      CGAL::orientation(position(points, c[0]), position(points, c[1]),
+                                        position(points, c[2])) == CGAL::LEFT_TURN;
+      inverted[t] = ok ? 0 : 1;
+      upright = upright && ok;
+    }
+    if (upright) break;
+    if (pass == kHoldPasses) return false;
+    for (long t = 0; t < n_triangles; ++t) {
+      if (!inverted[t]) continue;
+      for (int j = 0; j < 3; ++j) {
+        const int c = last.corner[3 * t + j];
+        if (c >= 0 && new_index[c] >= 0) held[new_index[c]] = 1;
+      }
+    }
+  }
+  const auto n_points = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n_points; ++i) {
+    if (new_handle[i] == VertexHandle()) continue;
+    if (!held[i]) new_handle[i]->set_point(Point(points.x[i], points.y[i]));
+    new_handle[i]->info() = static_cast<int>(i);
+  }
+  if (!restore_delaunay(points, last)) return false;
+  for (const VertexHandle v : leaving) dt.remove(v);
+  for (long i = 0; i < n_points; ++i) {
+    if (!held[i]) continue;
+    const VertexHandle v = dt.move_if_no_collision(new_handle[i], Point(points.x[i], points.y[i]));
+    if (v != new_handle[i])
+      throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
+  }
+  FaceHandle hint;
+  for (const int i : arriving) {
+    const std::size_t before = dt.number_of_vertices();
+    const VertexHandle v = dt.insert(Point(points.x[i], points.y[i]), hint);
+    if (dt.number_of_vertices() != before + 1)
+      throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
+    v->info() = i;
+    new_handle[i] = v;
+    hint = v->face();
+  }
+  handle.swap(new_handle);
+  return true;
+}
+
+// Lawson's flips: an edge whose opposite point lies inside the circumcircle of the triangle
+// across it is flipped, and the edges around the two new triangles are tested again, until
+// none is left (the same in-circle test, with its perturbation of co-circular points, as
+// CGAL's insertion). The edges are first tested in threads; the flips are serial.
+bool DelaunayTriangulation::State::restore_delaunay(const PointPositions& points,
+                                                    const TriangleArrays& last) {
+  const auto n_triangles = static_cast<long>(triangles.size());
+  flip_edge.assign(3 * n_triangles, 0);
+#pragma omp parallel for schedule(static)
+  for (long t = 0; t < n_triangles; ++t) {
+    const int* c = &last.corner[3 * t];
+    for (int j = 0; j < 3; ++j) {
+      const int g = last.neighbour[3 * t + j];
+      if (g < t) continue;  // beyond the frame, or tested from the other side
+      const int* d = &last.corner[3 * g];
+      const int across = last.neighbour[3 * g] == t ? d[0] : last.neighbour[3 * g + 1] == t ? d[1] : d[2];
+      // Four points where they were: the edge was Delaunay and still is.
+      if (!(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2]) || moved_point(across))) continue;
+      if (dt.side_of_oriented_circle(position(points, c[0]), position(points, c[1]),
+                                     position(points, c[2]), position(points, across),
+                                     true) == CGAL::ON_POSITIVE_SIDE)
+        flip_edge[3 * t + j] = 1;
+    }
+  }
+  to_test.clear();
+  for (long e = 0; e < 3 * n_triangles; ++e) {
+    if (!flip_edge[e]) continue;
+    const FaceHandle f = triangles[e / 3];
+    const FaceHandle g = triangles[last.neighbour[e]];
+    to_test.emplace_back(f, f->index(g));
+  }
+  while (!to_test.empty()) {
+    const auto [f, i] = to_test.back();
+    to_test.pop_back();
+    const FaceHandle g = f->neighbor(i);
+    if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
+    if (dt.side_of_oriented_circle(g, f->vertex(i)->point(), true) != CGAL::ON_POSITIVE_SIDE) continue;
+    // A flip needs a strictly convex quadrilateral (always so in a valid triangulation).
+    const Point& p = f->vertex(i)->point();
+    const Point& q = dt.mirror_vertex(f, i)->point();
+    if (CGAL::orientation(p, f->vertex(Delaunay::cw(i))->point(), q) != CGAL::RIGHT_TURN ||
+        CGAL::orientation(p, f->vertex(Delaunay::ccw(i))->point(), q) != CGAL::LEFT_TURN)
+      return false;
+    dt.flip(f, i);
+    for (int j = 0; j < 3; ++j) {
+      to_test.emplace_back(f, j);
+      to_test.emplace_back(g, j);
+    }
+  }
+  return true;
+}
+
+// Where point `last_index` of the last triangulation is now (a frame point; a ghost that is
+// leaving or a held point: where it was).
+Point DelaunayTriangulation::State::position(const PointPositions& points, int last_index) const {
+  if (last_index < 0) {
+    const int k = -1 - last_index;
+    return Point(frame[k & 1], frame[2 + (k >> 1)]);
+  }
+  const int now = new_index[last_index];
+  return now >= 0 && !held[now] ? Point(points.x[now], points.y[now])
+                                : Point(last_x[last_index], last_y[last_index]);
+}
+
+// One serial pass numbers CGAL's finite triangles; the copy into flat arrays and the
+// circumcentres then run in threads (reading the triangulation only).
+void DelaunayTriangulation::State::copy_out(std::size_t n_points, TriangleArrays& out) {
+  triangles.clear();
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    f->info() = static_cast<int>(triangles.size());
+    triangles.push_back(f);
+  }
+  const auto n_triangles = static_cast<long>(triangles.size());
+  out.corner.resize(3 * n_triangles);
+  out.neighbour.resize(3 * n_triangles);
+  out.centre_x.resize(n_triangles);
+  out.centre_y.resize(n_triangles);
+#pragma omp parallel for schedule(static)
+  for (long t = 0; t < n_triangles; ++t) {
+    const FaceHandle f = triangles[t];
+    int first = 0;
+    for (int j = 1; j < 3; ++j)
+      if (f->vertex(j)->info() < f->vertex(first)->info()) first = j;
+    for (int j = 0; j < 3; ++j) {
+      const int k = (first + j) % 3;
+      out.corner[3 * t + j] = f->vertex(k)->info();
+      const FaceHandle g = f->neighbor(k);
+      out.neighbour[3 * t + j] = dt.is_infinite(g) ? -1 : g->info();
+    }
+    const Point c = CGAL::circumcenter(f->vertex(first)->point(), f->vertex((first + 1) % 3)->point(),
+                                       f->vertex((first + 2) % 3)->point());
+    out.centre_x[t] = c.x();
+    out.centre_y[t] = c.y();
+  }
+  out.point_triangle.resize(n_points);
+  const auto n = static_cast<long>(n_points);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) out.point_triangle[i] = handle[i]->face()->info();
+}
+
+DelaunayTriangulation::DelaunayTriangulation() : state_(std::make_unique<State>()) {}
+DelaunayTriangulation::~DelaunayTriangulation() = default;
+DelaunayTriangulation::DelaunayTriangulation(DelaunayTriangulation&&) noexcept = default;
+DelaunayTriangulation& DelaunayTriangulation::operator=(DelaunayTriangulation&&) noexcept = default;
+
+TriangulationKind DelaunayTriangulation::triangulate(const PointPositions& points,
+                                                     std::span<const long> real_ids,
+                                                     std::span<const long> ghost_keys,
+                                                     const Domain& box, double margin,
+                                                     TriangleArrays& out) {
+  State& s = *state_;
+  double frame[4];
+  s.frame_points(box, margin, frame);
+  const bool same_frame = std::equal(frame, frame + 4, s.frame);
+  const bool same_particles =
+      s.valid && real_ids.size() == s.real_ids.size() &&
+      std::equal(real_ids.begin(), real_ids.end(), s.real_ids.begin());
+  const bool ascending = std::is_sorted(ghost_keys.begin(), ghost_keys.end()) &&
+                         std::adjacent_find(ghost_keys.begin(), ghost_keys.end()) == ghost_keys.end();
+  TriangulationKind kind = TriangulationKind::repaired;
+  s.valid = false;  // until this call has finished
+  if (!(same_frame && same_particles && ascending &&
+        s.repair(points, real_ids.size(), ghost_keys, out))) {
+    kind = TriangulationKind::fresh;
+    s.build_fresh(points, frame);
+    std::copy(frame, frame + 4, s.frame);
+    s.real_ids.assign(real_ids.begin(), real_ids.end());
+  }
+  s.ghost_keys.assign(ascending ? ghost_keys.begin() : ghost_keys.end(), ghost_keys.end());
+  s.copy_out(points.x.size(), out);
+  s.last_x = points.x;
+  s.last_y = points.y;
+  s.valid = ascending;
+  return kind;
+}
+
+}  // namespace tessera

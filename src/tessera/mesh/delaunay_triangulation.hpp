@@ -1,0 +1,54 @@
+#pragma once
+// The Delaunay triangulation of the particles and their ghosts (paper section 3.1), kept from
+// one mesh rebuild to the next: when the same points have only moved, it is repaired by edge
+// flips with exact predicates instead of being built again (docs/method.md, "Mesh rebuilds").
+// Either way the result is the one Delaunay triangulation of the points, ties between
+// co-circular points broken by CGAL's symbolic perturbation, so it does not depend on how it
+// was reached. The only translation unit that sees CGAL.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "tessera/core/domain.hpp"
+#include "tessera/mesh/geometry.hpp"
+
+namespace tessera {
+
+// The finite triangles as flat arrays. Corners run counter-clockwise, the smallest index
+// first (so a triangle reads the same however it was made); the four frame points that close
+// the triangulation far outside the box have negative indices -1..-4.
+struct TriangleArrays {
+  std::vector<int> corner;                 // 3 per triangle
+  std::vector<int> neighbour;              // 3 per triangle: across the edge opposite corner j, -1 beyond the frame
+  std::vector<double> centre_x, centre_y;  // circumcentre, from the corners in that order
+  std::vector<int> point_triangle;         // per point: a triangle with it as a corner
+  std::size_t size() const { return centre_x.size(); }
+};
+
+// Where a triangulation came from.
+enum class TriangulationKind : std::uint8_t { fresh, repaired };
+
+class DelaunayTriangulation {
+ public:
+  DelaunayTriangulation();
+  ~DelaunayTriangulation();
+  DelaunayTriangulation(DelaunayTriangulation&&) noexcept;
+  DelaunayTriangulation& operator=(DelaunayTriangulation&&) noexcept;
+
+  // Triangulates points 0..n-1: the first `real_ids.size()` are particles (named by their
+  // ids), the rest ghosts named by `ghost_keys` (ascending). The frame is a square around
+  // `box` grown by `margin`, which every point lies inside. The last triangulation is repaired
+  // when it had the same particles, the same frame and ascending ghost keys, and when moving
+  // its points leaves every triangle counter-clockwise (ghosts that came or went are removed or
+  // inserted); else it is built afresh. Throws PhysicsError when two points coincide.
+  TriangulationKind triangulate(const PointPositions& points, std::span<const long> real_ids,
+                                std::span<const long> ghost_keys, const Domain& box, double margin,
+                                TriangleArrays& out);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace tessera

@@ -1,0 +1,146 @@
+// Mesh rebuilds that repair the last Delaunay triangulation (mesh/delaunay_triangulation.hpp,
+// docs/method.md "Mesh rebuilds"): the mesh they give must be the fresh build's, bit for bit,
+// cell by cell, whatever the motion (smooth, turning triangles over, ghosts coming and going,
+// co-circular lattices, periodic seams), and a new set of particles is built afresh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "tessera/mesh/geometry.hpp"
+#include "tessera/mesh/voronoi_builder.hpp"
+
+namespace tessera {
+namespace {
+
+Particles lattice(const Domain& d, int nx, int ny, double jitter, unsigned seed) {
+  Particles p;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> shake(-jitter, jitter);
+  const double hx = d.width() / nx, hy = d.height() / ny;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      p.add(d.x_min + (i + 0.5 + shake(rng)) * hx, d.y_min + (j + 0.5 + shake(rng)) * hy, 0, 0,
+            1, 1, 1, 0, false);
+  return p;
+}
+
+// Every array of the two meshes and point sets, element by element.
+void expect_identical(const Mesh& a, const PointPositions& pa, const Mesh& b, const PointPositions& pb) {
+  ASSERT_EQ(a.n_cells, b.n_cells);
+  EXPECT_EQ(a.ghost_source, b.ghost_source);
+  EXPECT_EQ(a.ghost_boundary, b.ghost_boundary);
+  EXPECT_EQ(a.cell_face_offset, b.cell_face_offset);
+  EXPECT_EQ(a.cell_faces, b.cell_faces);
+  EXPECT_EQ(a.face_left, b.face_left);
+  EXPECT_EQ(a.face_right, b.face_right);
+  EXPECT_EQ(a.face_vertex_a, b.face_vertex_a);
+  EXPECT_EQ(a.face_vertex_b, b.face_vertex_b);
+  EXPECT_EQ(a.face_length, b.face_length);
+  EXPECT_EQ(a.face_normal_x, b.face_normal_x);
+  EXPECT_EQ(a.cell_area, b.cell_area);
+  EXPECT_EQ(a.vertex_x, b.vertex_x);
+  EXPECT_EQ(a.vertex_y, b.vertex_y);
+  EXPECT_EQ(a.vertex_point, b.vertex_point);
+  EXPECT_EQ(a.vertex_weight, b.vertex_weight);
+  EXPECT_EQ(pa.x, pb.x);
+  EXPECT_EQ(pa.y, pb.y);
+}
+
+// Builds `p`, moves it by `move` and builds again with the same builder (repaired when
+// `expect_repair`) and with a new one (fresh): the two must be the same.
+template <class Move>
+void check_repair(Particles p, const Domain& d, Move move, bool expect_repair, int rounds = 3) {
+  VoronoiMeshBuilder kept;
+  Mesh mesh;
+  PointPositions points;
+  kept.build(p, d, mesh, points);
+  EXPECT_FALSE(kept.last_build_repaired());
+  for (int round = 0; round < rounds; ++round) {
+    move(p, round);
+    kept.build(p, d, mesh, points);
+    EXPECT_EQ(kept.last_build_repaired(), expect_repair) << "round " << round;
+    Mesh fresh_mesh;
+    PointPositions fresh_points;
+    VoronoiMeshBuilder().build(p, d, fresh_mesh, fresh_points);
+    expect_identical(mesh, points, fresh_mesh, fresh_points);
+  }
+}
+
+const Domain kBox{0.0, 1.0, 0.0, 0.8};
+
+// A smooth swirl, a small fraction of the spacing per round: most of a run's rebuilds.
+void swirl(Particles& p, int round) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double dx = p.x[i] - 0.5, dy = p.y[i] - 0.4;
+    const double a = 0.004 * (round + 1) * std::exp(-8.0 * (dx * dx + dy * dy));
+    p.x[i] = 0.5 + std::cos(a) * dx - std::sin(a) * dy;
+    p.y[i] = 0.4 + std::sin(a) * dx + std::cos(a) * dy;
+  }
+}
+
+TEST(MeshRepair, SmoothMotionOfAJitteredLatticeGivesTheFreshMesh) {
+  check_repair(lattice(kBox, 50, 40, 0.25, 3), kBox, swirl, true);
+}
+
+TEST(MeshRepair, ExactSquareLatticeWithPartOfItMovingGivesTheFreshMesh) {
+  // Co-circular cells everywhere: the ties are CGAL's symbolic perturbation, the same both ways.
+  check_repair(lattice(kBox, 50, 40, 0.0, 0), kBox,
+               [](Particles& p, int round) {
+                 for (std::size_t i = 0; i < p.size(); ++i)
+                   if (p.x[i] > 0.6) p.y[i] += 0.0013 * (round + 1) * (p.x[i] - 0.6);
+               },
+               true);
+}
+
+TEST(MeshRepair, TrianglesTurnedOverByTheMotionAreHandledOneByOne) {
+  // Random nudges of 8 % of the spacing turn some of the jittered lattice's thin triangles over.
+  check_repair(lattice(kBox, 50, 40, 0.25, 5), kBox,
+               [](Particles& p, int round) {
+                 std::mt19937 rng(100 + round);
+                 std::uniform_real_distribution<double> nudge(-0.0016, 0.0016);
+                 for (std::size_t i = 0; i < p.size(); ++i) {
+                   p.x[i] += nudge(rng);
+                   p.y[i] += nudge(rng);
+                 }
+               },
+               true);
+}
+
+TEST(MeshRepair, GhostsComingAndGoingAtTheWallsGiveTheFreshMesh) {
+  // A shear along the walls carries particles into and out of the ghost band.
+  check_repair(lattice(kBox, 50, 40, 0.2, 9), kBox,
+               [](Particles& p, int) {
+                 for (std::size_t i = 0; i < p.size(); ++i) {
+                   p.x[i] += 0.004 * std::sin(6.0 * p.y[i]);
+                   p.x[i] = std::clamp(p.x[i], 1e-4, 1.0 - 1e-4);
+                 }
+               },
+               true, 6);
+}
+
+TEST(MeshRepair, PeriodicSeamGivesTheFreshMesh) {
+  Domain d = kBox;
+  d.boundary[static_cast<int>(Side::x_min)] = BoundaryKind::periodic;
+  d.boundary[static_cast<int>(Side::x_max)] = BoundaryKind::periodic;
+  check_repair(lattice(d, 50, 40, 0.2, 4), d,
+               [&](Particles& p, int) {
+                 for (std::size_t i = 0; i < p.size(); ++i) {
+                   p.x[i] += 0.003;
+                   d.wrap(p.x[i], p.y[i]);
+                 }
+               },
+               true);
+}
+
+TEST(MeshRepair, NewParticlesAreBuiltAfresh) {
+  check_repair(lattice(kBox, 30, 20, 0.2, 1), kBox,
+               [](Particles& p, int round) {
+                 p.add(0.31 + 0.1 * round, 0.4001, 0, 0, 1, 1, 1, 0, true);  // a new (void) particle
+               },
+               false);
+}
+
+}  // namespace
+}  // namespace tessera
