@@ -4,10 +4,11 @@ namespace tessera {
 
 void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
                            const Particles& particles, bool frictionless_interfaces) {
-  const std::size_t n_faces = mesh.n_faces();
+  const auto n_faces = static_cast<long>(mesh.n_faces());
   face_kind.resize(n_faces);
   face_coupled.resize(n_faces);
-  for (std::size_t f = 0; f < n_faces; ++f) {
+#pragma omp parallel for schedule(static)
+  for (long f = 0; f < n_faces; ++f) {
     const int l = mesh.face_left[f];
     const int r = mesh.particle_of(mesh.face_right[f]);
     FaceKind kind = FaceKind::interior;

@@ -107,9 +107,10 @@ void Simulation::build_mesh() {
 // The fastest wave of each particle: the longitudinal elastic wave, c_L^2 = c^2 + 4 G / (3 rho)
 // (docs/method.md, "Timestep"), the sound speed for a fluid.
 void Simulation::update_signal_speed() {
-  const std::size_t n = particles_.size();
+  const auto n = static_cast<long>(particles_.size());
   signal_speed_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
     const Material& material = materials_[particles_.material[i]];
     const double c = particles_.sound_speed[i];
     if (!material.has_strength() || particles_.is_void[i]) {
@@ -319,22 +320,29 @@ void Simulation::move_particles(double dt) {
   }
 }
 
+// The first particle (by index, whatever the thread count) whose state is not physical.
 void Simulation::check_state() const {
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
+  const auto n = static_cast<long>(particles_.size());
+  long first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (long i = 0; i < n; ++i) {
     const bool finite = std::isfinite(particles_.u[i]) && std::isfinite(particles_.v[i]) &&
                         std::isfinite(particles_.internal_energy[i]) &&
                         std::isfinite(particles_.pressure[i]) && std::isfinite(particles_.x[i]) &&
                         std::isfinite(particles_.y[i]);
     if (!finite || !(particles_.density[i] > 0.0) || !(particles_.mass[i] > 0.0))
-      throw PhysicsError(fmt::format(
-          "step {}, t = {:.6g} s: particle {} (material '{}') at ({:.6g}, {:.6g}) m has a "
-          "non-physical state: mass {:.6g} kg/m, density {:.6g} kg/m^3, internal energy {:.6g} "
-          "J/kg, velocity "
-          "({:.6g}, {:.6g}) m/s",
-          steps_, time_, i, materials_[particles_.material[i]].name, particles_.x[i],
-          particles_.y[i], particles_.mass[i], particles_.density[i],
-          particles_.internal_energy[i], particles_.u[i], particles_.v[i]));
+      first_bad = std::min(first_bad, i);
   }
+  if (first_bad == n) return;
+  const auto i = static_cast<std::size_t>(first_bad);
+  throw PhysicsError(fmt::format(
+      "step {}, t = {:.6g} s: particle {} (material '{}') at ({:.6g}, {:.6g}) m has a "
+      "non-physical state: mass {:.6g} kg/m, density {:.6g} kg/m^3, internal energy {:.6g} "
+      "J/kg, velocity "
+      "({:.6g}, {:.6g}) m/s",
+      steps_, time_, i, materials_[particles_.material[i]].name, particles_.x[i],
+      particles_.y[i], particles_.mass[i], particles_.density[i],
+      particles_.internal_energy[i], particles_.u[i], particles_.v[i]));
 }
 
 }  // namespace tessera
