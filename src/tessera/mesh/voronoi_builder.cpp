@@ -199,7 +199,9 @@ class Builder {
     const auto n = static_cast<long>(mesh_->n_cells);
     return point < n ? point : n + ghost_key_[static_cast<std::size_t>(point - n)];
   }
-  int vertex_id(int triangle);
+  // Each real point's ring of triangles, counter-clockwise from its first face.
+  int ring_length(int i) const;
+  void write_ring(int i);
 
   // The problem being meshed, bound for one build.
   const Particles* particles_ = nullptr;
@@ -212,11 +214,19 @@ class Builder {
   std::vector<long> ghost_key_;
   std::vector<std::uint8_t> degenerate_edge_;  // 3 per triangle
   UnionFind merged_;
-  std::vector<int> representative_;      // per merged root: the triangle that places its vertex
-  std::vector<int> vertex_of_triangle_;  // per merged root: its Voronoi vertex, or -1
+  std::vector<int> root_;                // per triangle: its merged set's root
+  std::vector<int> representative_;      // per root: the triangle that places its vertex
+  std::vector<int> owner_;               // per root: the lowest real point among its corners
+  std::vector<int> vertex_of_root_;      // per root: its Voronoi vertex
   std::vector<int> vertex_triangle_;     // per Voronoi vertex: its representative triangle
   std::vector<int> face_of_edge_;        // 3 per triangle: mesh face across edge i, or -1
-  std::vector<std::pair<int, int>> walk_;  // one cell's (triangle, corner) ring
+  // The rings, compressed rows over the real points: triangle, corner of the point in it, and
+  // what the ring position makes (kFace: a face, kOwnedFace: made here, kOwnedVertex: the
+  // vertex of its triangle is numbered here).
+  std::vector<int> ring_offset_, ring_triangle_;
+  std::vector<std::uint8_t> ring_corner_, ring_role_;
+  std::vector<int> faces_made_, vertices_made_;  // per real point, then their prefix sums
+  static constexpr std::uint8_t kFace = 1, kOwnedFace = 2, kOwnedVertex = 4;
   double spacing_ = 0.0;
 };
 
@@ -294,10 +304,20 @@ void Builder::merge_degenerate_vertices() {
       }
     }
   }
-  merged_.reset(static_cast<int>(n_triangles));
+  root_.resize(n_triangles);
   representative_.resize(n_triangles);
+  owner_.resize(n_triangles);
+  std::iota(root_.begin(), root_.end(), 0);
   std::iota(representative_.begin(), representative_.end(), 0);
+  // A real point's own triangles have it (or a lower real point) first.
+  const auto lowest_real = [&](long t) {
+    const int c = tri_.corner[3 * t];
+    return c >= 0 && c < n_cells ? c : n_cells;
+  };
+#pragma omp parallel for schedule(static)
+  for (long t = 0; t < n_triangles; ++t) owner_[t] = lowest_real(t);
   if (!any) return;
+  merged_.reset(static_cast<int>(n_triangles));
   for (long e = 0; e < 3 * n_triangles; ++e)
     if (degenerate_edge_[e]) merged_.unite(static_cast<int>(e / 3), tri_.neighbour[e]);
   const auto corners = [&](long t) {
@@ -306,78 +326,149 @@ void Builder::merge_degenerate_vertices() {
   };
   for (long t = 0; t < n_triangles; ++t) {
     const int root = merged_.find(static_cast<int>(t));
+    root_[t] = root;
     if (corners(t) < corners(representative_[root])) representative_[root] = static_cast<int>(t);
+    owner_[root] = std::min(owner_[root], lowest_real(t));
   }
 }
 
-// The Voronoi vertex of a (merged) triangle, numbered on first use.
-int Builder::vertex_id(int triangle) {
-  const int root = merged_.find(triangle);
-  if (vertex_of_triangle_[root] < 0) {
-    vertex_of_triangle_[root] = static_cast<int>(vertex_triangle_.size());
-    vertex_triangle_.push_back(representative_[root]);
-  }
-  return vertex_of_triangle_[root];
+int Builder::ring_length(int i) const {
+  const int first = tri_.point_triangle[static_cast<std::size_t>(i)];
+  int t = first, m = 0;
+  do {
+    t = tri_.neighbour[3 * t + next_corner(corner_index(t, i))];
+    ++m;
+  } while (t != first);
+  return m;
 }
 
-// Walks each real point's triangles counter-clockwise; consecutive triangles t_k, t_k+1 share
-// the Delaunay edge (i, w) whose dual Voronoi edge runs from vertex(t_k) to vertex(t_k+1). The
-// walk starts at the face towards the lowest-ranked neighbour, and faces and vertices are
-// numbered in the order the walks first meet them: the mesh is a function of the points alone.
-void Builder::number_vertices_and_faces() {
-  mesh_->face_left.clear();
-  mesh_->face_right.clear();
-  mesh_->face_vertex_a.clear();
-  mesh_->face_vertex_b.clear();
-  mesh_->cell_faces.clear();
-  mesh_->cell_face_offset.assign(1, 0);
-  vertex_triangle_.clear();
-  vertex_of_triangle_.assign(tri_.size(), -1);
-  face_of_edge_.assign(3 * tri_.size(), -1);
-  for (std::size_t n = 0; n < mesh_->n_cells; ++n) {
-    const int i = static_cast<int>(n);
-    // The ring of triangles around i, and where to start it.
-    walk_.clear();
-    const int first = tri_.point_triangle[n];
-    int t = first;
-    std::size_t start = 0;
-    long lowest = 0;
-    bool found = false;
-    do {
-      const int k = corner_index(t, i);
-      const int next = tri_.neighbour[3 * t + next_corner(k)];
-      if (merged_.find(t) != merged_.find(next)) {
-        const long r = rank(tri_.corner[3 * t + previous_corner(k)]);
-        if (!found || r < lowest) {
-          found = true;
-          lowest = r;
-          start = walk_.size();
-        }
+// Walks point i's triangles counter-clockwise; consecutive triangles t_k, t_k+1 share the
+// Delaunay edge (i, w) whose dual Voronoi edge runs from vertex(t_k) to vertex(t_k+1). The ring
+// is stored from the face towards the lowest-ranked neighbour, with what each position makes.
+void Builder::write_ring(int i) {
+  const auto n = static_cast<std::size_t>(i);
+  const int begin = ring_offset_[n], m = ring_offset_[n + 1] - begin;
+  const int first = tri_.point_triangle[n];
+  int t = first, start = 0;
+  long lowest = 0;
+  bool found = false;
+  for (int s = 0; s < m; ++s) {
+    const int k = corner_index(t, i);
+    const int next = tri_.neighbour[3 * t + next_corner(k)];
+    if (root_[t] != root_[next]) {
+      const long r = rank(tri_.corner[3 * t + previous_corner(k)]);
+      if (!found || r < lowest) {
+        found = true;
+        lowest = r;
+        start = s;
       }
-      walk_.emplace_back(t, k);
-      t = next;
-    } while (t != first);
-    const std::size_t m = walk_.size();
-    for (std::size_t s = 0; s < m; ++s) {
-      const auto [tri, k] = walk_[(start + s) % m];
+    }
+    ring_triangle_[begin + s] = t;  // in walk order for now
+    ring_corner_[begin + s] = static_cast<std::uint8_t>(k);
+    t = next;
+  }
+  std::rotate(ring_triangle_.begin() + begin, ring_triangle_.begin() + begin + start,
+              ring_triangle_.begin() + begin + m);
+  std::rotate(ring_corner_.begin() + begin, ring_corner_.begin() + begin + start,
+              ring_corner_.begin() + begin + m);
+  int faces = 0, vertices = 0;
+  for (int s = 0; s < m; ++s) {
+    const int tri = ring_triangle_[begin + s], k = ring_corner_[begin + s];
+    const int next = tri_.neighbour[3 * tri + next_corner(k)];
+    std::uint8_t role = 0;
+    if (root_[tri] != root_[next]) {
+      role |= kFace;
+      const int w = tri_.corner[3 * tri + previous_corner(k)];
+      if (w > i) role |= kOwnedFace;  // (a ghost's index is above every particle's)
+    }
+    // The vertex of the ring's first triangle of a merged set whose lowest real corner is i.
+    const int root = root_[tri];
+    bool first_of_set = owner_[root] == i;
+    for (int q = 0; q < s && first_of_set; ++q) first_of_set = root_[ring_triangle_[begin + q]] != root;
+    if (first_of_set) role |= kOwnedVertex;
+    ring_role_[begin + s] = role;
+    faces += role & kOwnedFace ? 1 : 0;
+    vertices += first_of_set ? 1 : 0;
+  }
+  faces_made_[n] = faces;
+  vertices_made_[n] = vertices;
+}
+
+// Numbers faces and vertices in the order a walk over the particles, each around its ring,
+// first meets them, so the mesh is a function of the points alone; the walks run in threads,
+// each particle numbering what it is the first to meet (prefix sums give the offsets).
+void Builder::number_vertices_and_faces() {
+  const auto n = static_cast<long>(mesh_->n_cells);
+  ring_offset_.resize(n + 1);
+  ring_offset_[0] = 0;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) ring_offset_[i + 1] = ring_length(static_cast<int>(i));
+  for (long i = 0; i < n; ++i) ring_offset_[i + 1] += ring_offset_[i];
+  ring_triangle_.resize(ring_offset_[n]);
+  ring_corner_.resize(ring_offset_[n]);
+  ring_role_.resize(ring_offset_[n]);
+  faces_made_.resize(n + 1);
+  vertices_made_.resize(n + 1);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) write_ring(static_cast<int>(i));
+  // Prefix sums: the first face and vertex each particle numbers; the cells' face offsets.
+  mesh_->cell_face_offset.resize(n + 1);
+  int face_total = 0, vertex_total = 0;
+  for (long i = 0; i < n; ++i) {
+    const int faces = faces_made_[i], vertices = vertices_made_[i];
+    faces_made_[i] = face_total;
+    vertices_made_[i] = vertex_total;
+    face_total += faces;
+    vertex_total += vertices;
+  }
+  vertex_triangle_.resize(vertex_total);
+  vertex_of_root_.resize(tri_.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    int id = vertices_made_[i];
+    for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s) {
+      if (!(ring_role_[s] & kOwnedVertex)) continue;
+      const int root = root_[ring_triangle_[s]];
+      vertex_of_root_[root] = id;
+      vertex_triangle_[id++] = representative_[root];
+    }
+  }
+  mesh_->face_left.resize(face_total);
+  mesh_->face_right.resize(face_total);
+  mesh_->face_vertex_a.resize(face_total);
+  mesh_->face_vertex_b.resize(face_total);
+  face_of_edge_.resize(3 * tri_.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    int face = faces_made_[i];
+    for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s) {
+      if (!(ring_role_[s] & kOwnedFace)) continue;
+      const int tri = ring_triangle_[s], k = ring_corner_[s];
       const int slot = 3 * tri + next_corner(k);
       const int next = tri_.neighbour[slot];
-      const int a = vertex_id(tri);
-      const int b = vertex_id(next);
-      if (a == b) continue;  // a degenerate edge, merged away
-      int face = face_of_edge_[slot];
-      if (face < 0) {
-        face = static_cast<int>(mesh_->face_left.size());
-        mesh_->face_left.push_back(i);
-        mesh_->face_right.push_back(tri_.corner[3 * tri + previous_corner(k)]);
-        mesh_->face_vertex_a.push_back(a);
-        mesh_->face_vertex_b.push_back(b);
-        face_of_edge_[slot] = face;
-        face_of_edge_[3 * next + edge_towards(next, tri)] = face;
-      }
-      mesh_->cell_faces.push_back(face);
+      mesh_->face_left[face] = static_cast<int>(i);
+      mesh_->face_right[face] = tri_.corner[3 * tri + previous_corner(k)];
+      mesh_->face_vertex_a[face] = vertex_of_root_[root_[tri]];
+      mesh_->face_vertex_b[face] = vertex_of_root_[root_[next]];
+      face_of_edge_[slot] = face;
+      face_of_edge_[3 * next + edge_towards(next, tri)] = face;
+      ++face;
     }
-    mesh_->cell_face_offset.push_back(static_cast<int>(mesh_->cell_faces.size()));
+  }
+  // Every cell's faces, its own and its lower neighbours'.
+  int total = 0;
+  for (long i = 0; i < n; ++i) {
+    mesh_->cell_face_offset[i] = total;
+    for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s) total += ring_role_[s] & kFace ? 1 : 0;
+  }
+  mesh_->cell_face_offset[n] = total;
+  mesh_->cell_faces.resize(total);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    int k = mesh_->cell_face_offset[i];
+    for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s)
+      if (ring_role_[s] & kFace)
+        mesh_->cell_faces[k++] = face_of_edge_[3 * ring_triangle_[s] + next_corner(ring_corner_[s])];
   }
 }
 

@@ -45,26 +45,31 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
   }
 }
 
-void LeastSquaresGradient::gradient(const Mesh& mesh, const CellStencil& stencil,
-                                    const std::vector<double>& field, std::vector<double>& grad_x,
-                                    std::vector<double>& grad_y) const {
+void LeastSquaresGradient::gradients(const Mesh& mesh, const CellStencil& stencil,
+                                     std::initializer_list<FieldGradient> fields) const {
   const auto n = static_cast<long>(mesh.n_cells);
-  grad_x.resize(n);
-  grad_y.resize(n);
+  for (const FieldGradient& f : fields) {
+    f.grad_x->resize(n);
+    f.grad_y->resize(n);
+  }
   const int* neighbour = stencil.neighbour.data();
   const double* wx = weight_x_.data();
   const double* wy = weight_y_.data();
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
-    const double own = field[c];
-    double gx = 0.0, gy = 0.0;
-    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
-      const double change = field[neighbour[k]] - own;
-      gx += wx[k] * change;
-      gy += wy[k] * change;
+    const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
+    for (const FieldGradient& f : fields) {
+      const double* field = f.field->data();
+      const double own = field[c];
+      double gx = 0.0, gy = 0.0;
+      for (int k = begin; k < end; ++k) {
+        const double change = field[neighbour[k]] - own;
+        gx += wx[k] * change;
+        gy += wy[k] * change;
+      }
+      (*f.grad_x)[c] = gx;
+      (*f.grad_y)[c] = gy;
     }
-    grad_x[c] = gx;
-    grad_y[c] = gy;
   }
 }
 

@@ -7,6 +7,7 @@
 // of a cell's faces, the weight vector S_k M^-1 d_k, so that each field's gradient is one pass
 // over contiguous arrays: grad phi_c = sum_k (S_k M^-1 d_k)(phi_k - phi_c).
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "tessera/mesh/geometry.hpp"
@@ -14,6 +15,13 @@
 #include "tessera/numerics/cell_stencil.hpp"
 
 namespace tessera {
+
+// One field whose gradient is wanted, and where to put it.
+struct FieldGradient {
+  const std::vector<double>* field;  // at all points (cells then ghosts)
+  std::vector<double>* grad_x;
+  std::vector<double>* grad_y;
+};
 
 class LeastSquaresGradient {
  public:
@@ -25,7 +33,13 @@ class LeastSquaresGradient {
   // Gradient of a field given at all points (cells then ghosts). A cell whose coupled
   // neighbours all lie on one line gets a zero gradient.
   void gradient(const Mesh& mesh, const CellStencil& stencil, const std::vector<double>& field,
-                std::vector<double>& grad_x, std::vector<double>& grad_y) const;
+                std::vector<double>& grad_x, std::vector<double>& grad_y) const {
+    gradients(mesh, stencil, {{&field, &grad_x, &grad_y}});
+  }
+  // The gradients of several fields in one pass over the mesh (the weights read once), each
+  // the same, bit for bit, as alone.
+  void gradients(const Mesh& mesh, const CellStencil& stencil,
+                 std::initializer_list<FieldGradient> fields) const;
 
  private:
   // Per entry of mesh.cell_faces: S_k M^-1 d_k (zero when not coupled or M is singular).

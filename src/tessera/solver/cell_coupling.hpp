@@ -5,6 +5,7 @@
 // interest never see each other). The hydro step's rule for each kind is in
 // solver/hydro_face_rules.hpp, the strength flux's in DeviatoricOperator::strength_flux.
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "tessera/core/particles.hpp"
@@ -36,10 +37,9 @@ struct CellCoupling {
   // which gradients do not reach either (each side may slide or part from the other).
   void prepare(const Mesh& mesh, const PointPositions& points, const Particles& particles,
                bool frictionless_interfaces);
-  // Gradient of a field given at all points (cells then ghosts).
-  void gradient_of(const Mesh& mesh, const std::vector<double>& field, std::vector<double>& grad_x,
-                   std::vector<double>& grad_y) const {
-    gradient.gradient(mesh, stencil, field, grad_x, grad_y);
+  // The gradients of fields given at all points (cells then ghosts), in one pass.
+  void gradients_of(const Mesh& mesh, std::initializer_list<FieldGradient> fields) const {
+    gradient.gradients(mesh, stencil, fields);
   }
 };
 

@@ -87,8 +87,7 @@ void DeviatoricOperator::velocity_gradient(const Mesh& mesh, const CellCoupling&
                                            const Particles& particles, VelocityGradient& out) {
   extend_to_ghosts(mesh, particles.u, MirrorParity::odd_in_x, velocity_x_);
   extend_to_ghosts(mesh, particles.v, MirrorParity::odd_in_y, velocity_y_);
-  coupling.gradient_of(mesh, velocity_x_, out.u_x, out.u_y);
-  coupling.gradient_of(mesh, velocity_y_, out.v_x, out.v_y);
+  coupling.gradients_of(mesh, {{&velocity_x_, &out.u_x, &out.u_y}, {&velocity_y_, &out.v_x, &out.v_y}});
 }
 
 // Stage 1, eq. (31): s_bar = s^n + 2 mu (eps_dot - eps_dot_vol / 3) dt + delta.
@@ -140,10 +139,10 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
   const MirrorParity parity[3] = {MirrorParity::even, MirrorParity::even, MirrorParity::odd_in_each};
   std::vector<double>* gx[3] = {&predicted_xx_gx_, &predicted_yy_gx_, &predicted_xy_gx_};
   std::vector<double>* gy[3] = {&predicted_xx_gy_, &predicted_yy_gy_, &predicted_xy_gy_};
-  for (int k = 0; k < 3; ++k) {
-    extend_to_ghosts_in_place(mesh, parity[k], *components[k]);
-    coupling.gradient_of(mesh, *components[k], *gx[k], *gy[k]);
-  }
+  for (int k = 0; k < 3; ++k) extend_to_ghosts_in_place(mesh, parity[k], *components[k]);
+  coupling.gradients_of(mesh, {{components[0], gx[0], gy[0]},
+                               {components[1], gx[1], gy[1]},
+                               {components[2], gx[2], gy[2]}});
 
   const auto n_faces = static_cast<long>(mesh.n_faces());
   face_traction_x_.resize(n_faces);

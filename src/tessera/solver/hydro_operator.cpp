@@ -48,10 +48,10 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
       g->assign(n, 0.0);
     return;
   }
-  coupling.gradient_of(mesh, q.density, q.density_gx, q.density_gy);
-  coupling.gradient_of(mesh, q.pressure, q.pressure_gx, q.pressure_gy);
-  coupling.gradient_of(mesh, q.velocity_x, q.velocity_x_gx, q.velocity_x_gy);
-  coupling.gradient_of(mesh, q.velocity_y, q.velocity_y_gx, q.velocity_y_gy);
+  coupling.gradients_of(mesh, {{&q.density, &q.density_gx, &q.density_gy},
+                               {&q.pressure, &q.pressure_gx, &q.pressure_gy},
+                               {&q.velocity_x, &q.velocity_x_gx, &q.velocity_x_gy},
+                               {&q.velocity_y, &q.velocity_y_gx, &q.velocity_y_gy}});
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
     const int ci = static_cast<int>(c);
