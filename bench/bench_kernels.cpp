@@ -1,7 +1,8 @@
 // Kernel benchmarks, 76,800 particles (the paper's Table VI size): the mesh rebuild per
 // particle next to a bare CGAL Delaunay insertion of the same points, the hydro and the
-// deviatoric operators per particle-step, particle-steps per second of the Sod deck, and the
-// low-velocity impact's step phase by phase.
+// deviatoric operators per particle-step, particle-steps per second of the Sod deck, the
+// low-velocity impact's step phase by phase, and whole runs: the Sod problem of the comparison
+// with RICH and the low-velocity impact to 3 us (these take a minute or two).
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -199,6 +200,55 @@ void BM_LowVelocityImpactPhases(benchmark::State& state) {
   state.counters["ms_mesh_rebuild"] = last * phases.mesh_rebuild;
 }
 BENCHMARK(BM_LowVelocityImpactPhases)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
+
+// Steps a simulation to the end time of its deck; returns the particle-steps taken.
+long run_to_end(Simulation& sim, double end_time) {
+  long particle_steps = 0;
+  while (sim.time() < end_time) {
+    particle_steps += static_cast<long>(sim.particles().size());
+    sim.step(end_time - sim.time());
+  }
+  return particle_steps;
+}
+
+// The Sod problem of the comparison with RICH (bench/sod_square.toml: second order, the mesh
+// rebuilt every step) to t = 0.225 at 100 x 100 (Arg 100) or 200 x 200 particles (Arg 200):
+// cell-updates per second (RICH: 0.15 M per core at 100 x 100).
+void BM_SodSquareWhole(benchmark::State& state) {
+  const double h = 1.0 / static_cast<double>(state.range(0));
+  const Problem problem = load_deck(TESSERA_SOURCE_DIR "/bench/sod_square.toml",
+                                    {fmt::format("region[0].spacing={}", h),
+                                     fmt::format("region[1].spacing={}", h)});
+  long cell_updates = 0;
+  for (auto _ : state) {
+    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+    cell_updates += run_to_end(sim, problem.run.end_time);
+  }
+  state.counters["particles"] = static_cast<double>(problem.particles.size());
+  state.counters["cell_updates_per_s"] =
+      benchmark::Counter(static_cast<double>(cell_updates), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SodSquareWhole)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The whole low-velocity impact to 3 us (section 4.3) at 19,200 (Arg 120, N_recon 3) or 76,800
+// particles (Arg 240, N_recon 8), as BM_LowVelocityImpactPhases but every step of it (no
+// outputs): wall time and particle-steps per second.
+void BM_LowVelocityImpactWhole(benchmark::State& state) {
+  const int nx = static_cast<int>(state.range(0));
+  const double h = 0.030 / nx;
+  std::vector<std::string> overrides = {fmt::format("run.mesh_rebuild_every={}", nx >= 240 ? 8 : 3)};
+  for (int r = 0; r < 3; ++r) overrides.push_back(fmt::format("region[{}].spacing={}", r, h));
+  const Problem problem = load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
+  long particle_steps = 0;
+  for (auto _ : state) {
+    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+    particle_steps += run_to_end(sim, problem.run.end_time);
+  }
+  state.counters["particles"] = static_cast<double>(problem.particles.size());
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LowVelocityImpactWhole)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
