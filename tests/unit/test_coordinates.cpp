@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "tessera/diagnostics/volume_error.hpp"
 #include "tessera/eos/ideal_gas.hpp"
 #include "tessera/eos/stiffened_gas.hpp"
 #include "tessera/mesh/coordinates.hpp"
@@ -100,6 +101,26 @@ void expect_same_state(const Particles& a, const Particles& b) {
     EXPECT_NEAR(b.deviatoric_xx[i], a.deviatoric_xx[i], 1e-12 * 1e7) << i;
     EXPECT_NEAR(b.deviatoric_xy[i], a.deviatoric_xy[i], 1e-12 * 1e7) << i;
   }
+}
+
+TEST(Coordinates, TheVolumetricErrorTakesItsVolumesFromTheGeometry) {
+  // Masses from the deep geometry's volumes: V_ERR (eq. 46) is zero in it, and a surface cell
+  // 10 % too light shows 10 % whichever the depth; read as planar, every cell would be off by
+  // the depth.
+  Material gas;
+  gas.name = "gas";
+  gas.eos = std::make_shared<IdealGas>(1.4);
+  const MaterialTable materials{gas};
+  const DeepPlanarCoordinates deep;
+  Patch s = make_setup(materials, deep, false);
+  for (const double e : volume_errors(s.mesh, deep, s.particles)) EXPECT_NEAR(e, 0.0, 1e-14);
+  s.particles.is_void[0] = 1;  // a free surface around cell 0's neighbours
+  const int f = s.mesh.cell_faces[s.mesh.cell_face_offset[0]];
+  const int neighbour = s.mesh.neighbour_particle(f, 0);
+  s.particles.mass[neighbour] *= 1.0 / 1.1;  // V_thermo = V_geom / 1.1
+  EXPECT_NEAR(largest_surface_volume_error(s.mesh, deep, s.particles), 0.1, 1e-13);
+  const int other = neighbour == 1 ? 2 : 1;
+  EXPECT_NEAR(volume_errors(s.mesh, PlanarCoordinates(), s.particles)[other], 1.0 / kDepth - 1.0, 1e-13);
 }
 
 TEST(Coordinates, TheHydroStepAndTheTimestepTakeTheirMeasuresFromTheGeometry) {

@@ -214,7 +214,7 @@ TEST_F(IoTest, HistoryInUnwritableDirectoryIsInputError) {
 }
 
 TEST_F(IoTest, VolumeErrorIsEquation46) {
-  const auto errors = volume_errors(two_particles(), two_square_mesh());
+  const auto errors = volume_errors(two_square_mesh(), PlanarCoordinates(), two_particles());
   // Cell 0: V_geom = 1, m/rho = 2/2.5 = 0.8; cell 1: V_geom = 1, m/rho = 0.9.
   EXPECT_DOUBLE_EQ(errors[0], (1.0 - 0.8) / 0.8);
   EXPECT_DOUBLE_EQ(errors[1], (1.0 - 0.9) / 0.9);
@@ -224,7 +224,7 @@ TEST_F(IoTest, SnapshotRoundTripsEveryField) {
   const Particles p = two_particles();
   const Mesh mesh = two_square_mesh();
   const fs::path path = dir_ / "snapshot_000042.h5";
-  const SnapshotInfo info = write_snapshot(path, p, mesh, two_materials(), 0.2 / 3.0, 42);
+  const SnapshotInfo info = write_snapshot(path, p, mesh, PlanarCoordinates(), two_materials(), 0.2 / 3.0, 42);
   EXPECT_EQ(info.file, path);
   EXPECT_EQ(info.n_cells, 2u);
   EXPECT_EQ(info.n_vertices, 6u);
@@ -249,13 +249,13 @@ TEST_F(IoTest, SnapshotRoundTripsEveryField) {
   EXPECT_EQ(q.plastic_strain, p.plastic_strain);
   EXPECT_EQ(q.material, p.material);
   EXPECT_EQ(q.is_void, p.is_void);
-  EXPECT_EQ(data.volume_error, volume_errors(p, mesh));
+  EXPECT_EQ(data.volume_error, volume_errors(mesh, PlanarCoordinates(), p));
   EXPECT_EQ(data.material_names, (std::vector<std::string>{"copper", "void"}));
 }
 
 TEST_F(IoTest, SnapshotHoldsPolygonMeshAndVelocityVectorsForParaView) {
   const fs::path path = dir_ / "snapshot.h5";
-  write_snapshot(path, two_particles(), two_square_mesh(), two_materials(), 0.0, 0);
+  write_snapshot(path, two_particles(), two_square_mesh(), PlanarCoordinates(), two_materials(), 0.0, 0);
   // Per cell: polygon type 3, four vertices, ids counter-clockwise.
   EXPECT_EQ(read_int_dataset(path, "/mesh/topology"),
             (std::vector<int>{3, 4, 0, 1, 4, 3, 3, 4, 1, 2, 5, 4}));
@@ -270,8 +270,8 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
   const Particles p = two_particles();
   const Mesh mesh = two_square_mesh();
   SnapshotSeries series(dir_ / "snapshots.xdmf");
-  series.add(write_snapshot(dir_ / "snapshot_0.h5", p, mesh, two_materials(), 0.0, 0));
-  series.add(write_snapshot(dir_ / "snapshot_1.h5", p, mesh, two_materials(), 0.25, 10));
+  series.add(write_snapshot(dir_ / "snapshot_0.h5", p, mesh, PlanarCoordinates(), two_materials(), 0.0, 0));
+  series.add(write_snapshot(dir_ / "snapshot_1.h5", p, mesh, PlanarCoordinates(), two_materials(), 0.25, 10));
 
   const std::string xml = read_text(dir_ / "snapshots.xdmf");
   EXPECT_TRUE(xml.starts_with("<?xml"));
@@ -320,7 +320,7 @@ TEST_F(IoTest, CsvNamesTheDeviatorAsSnapshotsDoAndGivesTheYieldRatio) {
   p.deviatoric_yy[0] = kYield / std::sqrt(3.0);
   p.deviatoric_xy[0] = 0.0;
   const fs::path snapshot = dir_ / "yielding.h5";
-  write_snapshot(snapshot, p, two_square_mesh(), materials, 0.1, 3);
+  write_snapshot(snapshot, p, two_square_mesh(), PlanarCoordinates(), materials, 0.1, 3);
   const fs::path path = dir_ / "yielding.csv";
   export_particles_csv(read_snapshot(snapshot), path);
   const auto lines = split(read_text(path), '\n');
@@ -340,7 +340,7 @@ TEST_F(IoTest, CsvNamesTheDeviatorAsSnapshotsDoAndGivesTheYieldRatio) {
 
 TEST_F(IoTest, CsvExportHasHeaderAndOneRowPerParticle) {
   const fs::path snapshot = dir_ / "snapshot.h5";
-  write_snapshot(snapshot, two_particles(), two_square_mesh(), two_materials(), 0.1, 3);
+  write_snapshot(snapshot, two_particles(), two_square_mesh(), PlanarCoordinates(), two_materials(), 0.1, 3);
   const fs::path path = dir_ / "particles.csv";
   export_particles_csv(read_snapshot(snapshot), path);
 
@@ -353,7 +353,7 @@ TEST_F(IoTest, CsvExportHasHeaderAndOneRowPerParticle) {
     return static_cast<std::size_t>(at - header.begin());
   };
   const Particles p = two_particles();
-  const auto errors = volume_errors(p, two_square_mesh());
+  const auto errors = volume_errors(two_square_mesh(), PlanarCoordinates(), p);
   for (std::size_t i = 0; i < 2; ++i) {
     const auto row = split(lines[i + 1], ',');
     ASSERT_EQ(row.size(), header.size());
@@ -464,7 +464,7 @@ TEST_F(IoTest, ReadingFileThatIsNotASnapshotIsInputErrorNamingFile) {
 TEST_F(IoTest, SnapshotInMissingDirectoryIsInputErrorAndLeavesNothing) {
   const fs::path path = dir_ / "missing" / "snapshot.h5";
   try {
-    write_snapshot(path, two_particles(), two_square_mesh(), two_materials(), 0.0, 0);
+    write_snapshot(path, two_particles(), two_square_mesh(), PlanarCoordinates(), two_materials(), 0.0, 0);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
@@ -475,9 +475,9 @@ TEST_F(IoTest, SnapshotInMissingDirectoryIsInputErrorAndLeavesNothing) {
 TEST_F(IoTest, RewritingSnapshotReplacesItWhole) {
   const fs::path path = dir_ / "snapshot.h5";
   Particles p = two_particles();
-  write_snapshot(path, p, two_square_mesh(), two_materials(), 0.0, 0);
+  write_snapshot(path, p, two_square_mesh(), PlanarCoordinates(), two_materials(), 0.0, 0);
   p.density = {4.0, 5.0};
-  write_snapshot(path, p, two_square_mesh(), two_materials(), 1.0, 1);
+  write_snapshot(path, p, two_square_mesh(), PlanarCoordinates(), two_materials(), 1.0, 1);
   const SnapshotData data = read_snapshot(path);
   EXPECT_EQ(data.step, 1);
   EXPECT_EQ(data.particles.density, p.density);

@@ -138,7 +138,7 @@ ShellAtStop collapse_shell(double box) {
   while (sim.time() < 200e-6) {
     sim.step(1e30);
     out.surface_volume_error = std::max(out.surface_volume_error,
-                                        largest_surface_volume_error(sim.mesh(), sim.particles()));
+                                        largest_surface_volume_error(sim.mesh(), sim.coordinates(), sim.particles()));
     if (compute_totals(sim.particles()).kinetic_energy < 1e-3 * start.kinetic_energy) {
       out.stop_time = sim.time();
       break;

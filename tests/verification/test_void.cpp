@@ -57,7 +57,7 @@ VoidProblem block_in_void(const Domain& d, const Domain& solid, double h, double
 }
 
 double largest_surface_volume_error(const Simulation& sim) {
-  return tessera::largest_surface_volume_error(sim.mesh(), sim.particles());
+  return tessera::largest_surface_volume_error(sim.mesh(), sim.coordinates(), sim.particles());
 }
 
 TEST(Void, BlockAtRestInVoidStaysAtRest) {

@@ -70,8 +70,8 @@ std::vector<double> interleave(const std::vector<double>& first,
 }
 
 void write_snapshot_file(const fs::path& path, const Particles& p, const Mesh& mesh,
-                         const std::vector<int>& topology, const MaterialTable& materials,
-                         double time, long step) {
+                         const Coordinates& coordinates, const std::vector<int>& topology,
+                         const MaterialTable& materials, double time, long step) {
   Handle file = create_file(path.string());
   write_attribute(file, "format", std::string(snapshot_format));
   write_attribute(file, "format_version", snapshot_format_version);
@@ -81,7 +81,7 @@ void write_snapshot_file(const fs::path& path, const Particles& p, const Mesh& m
   create_group(file, "/fields");
   for_each_particle_array(
       p, [&](const char* name, const auto& values) { write_field(file, name, values); });
-  write_field(file, "volume_error", volume_errors(p, mesh));
+  write_field(file, "volume_error", volume_errors(mesh, coordinates, p));
   std::vector<double> temperature(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     temperature[i] = materials[p.material[i]].temperature_of(p.density[i], p.internal_energy[i]);
@@ -229,12 +229,12 @@ void append_grid(std::string& xml, const SnapshotInfo& s, const std::string& fil
 }  // namespace
 
 SnapshotInfo write_snapshot(const std::filesystem::path& path, const Particles& particles,
-                            const Mesh& mesh, const MaterialTable& materials, double time,
-                            long step) {
+                            const Mesh& mesh, const Coordinates& coordinates,
+                            const MaterialTable& materials, double time, long step) {
   assert(mesh.n_cells == particles.size());
   const std::vector<int> topology = mixed_topology(mesh);
   write_atomically(path, "snapshot", [&](const fs::path& temporary) {
-    write_snapshot_file(temporary, particles, mesh, topology, materials, time, step);
+    write_snapshot_file(temporary, particles, mesh, coordinates, topology, materials, time, step);
   });
   return SnapshotInfo{path, time, step, mesh.n_cells, mesh.n_vertices(), topology.size()};
 }

@@ -19,6 +19,7 @@
 #include "tessera/core/particles.hpp"
 #include "tessera/io/cell_polygons.hpp"
 #include "tessera/material/material.hpp"
+#include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/mesh.hpp"
 
 namespace tessera {
@@ -46,10 +47,11 @@ struct SnapshotInfo {
 };
 
 // Writes the snapshot to a temporary file next to `path` and renames it into place, so a crash
-// never leaves a half-written snapshot. Throws InputError naming the file on failure.
+// never leaves a half-written snapshot. Throws InputError naming the file on failure. The
+// volumetric errors are measured in the run's geometry (`coordinates`).
 SnapshotInfo write_snapshot(const std::filesystem::path& path, const Particles& particles,
-                            const Mesh& mesh, const MaterialTable& materials, double time,
-                            long step);
+                            const Mesh& mesh, const Coordinates& coordinates,
+                            const MaterialTable& materials, double time, long step);
 
 // Throws InputError naming the file if it is missing, not HDF5, or not a Tessera snapshot.
 SnapshotData read_snapshot(const std::filesystem::path& path);

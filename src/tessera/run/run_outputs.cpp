@@ -97,7 +97,7 @@ void RunOutputs::write_due(const Simulation& sim, bool at_end) {
 }
 
 void RunOutputs::write_history(const Simulation& sim) {
-  const double volume_error = largest_surface_volume_error(sim.mesh(), sim.particles());
+  const double volume_error = largest_surface_volume_error(sim.mesh(), sim.coordinates(), sim.particles());
   progress_.largest_surface_volume_error =
       std::max(progress_.largest_surface_volume_error, volume_error);
   row_.step = sim.step_count();
@@ -110,8 +110,8 @@ void RunOutputs::write_history(const Simulation& sim) {
 }
 
 SnapshotInfo RunOutputs::write_snapshot(const Simulation& sim, const fs::path& file) const {
-  return tessera::write_snapshot(file, sim.particles(), sim.mesh(), sim.materials(), sim.time(),
-                                 sim.step_count());
+  return tessera::write_snapshot(file, sim.particles(), sim.mesh(), sim.coordinates(),
+                                 sim.materials(), sim.time(), sim.step_count());
 }
 
 void RunOutputs::write_next_snapshot(const Simulation& sim) {
