@@ -26,8 +26,11 @@ using FaceHandle = Delaunay::Face_handle;
 using VertexHandle = Delaunay::Vertex_handle;
 
 constexpr int kFramePoints = 4;
-// Rounds of holding back the corners of triangles that would turn over, before giving up.
+// Rounds of holding back the corners of triangles that would turn over, and the share of the
+// points held, before a fresh build is the cheaper way (each held point is a removal and an
+// insertion, dearer than its share of a fresh build).
 constexpr int kHoldPasses = 8;
+constexpr double kMostHeld = 0.05;
 
 }  // namespace
 
@@ -133,6 +136,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points, std::siz
   }
   const auto n_triangles = static_cast<long>(triangles.size());
   inverted.assign(n_triangles, 0);
+  long n_held = 0;
   for (int pass = 0;; ++pass) {
     bool upright = true;
 #pragma omp parallel for schedule(static) reduction(&& : upright)
@@ -150,9 +154,13 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points, std::siz
       if (!inverted[t]) continue;
       for (int j = 0; j < 3; ++j) {
         const int c = last.corner[3 * t + j];
-        if (c >= 0 && new_index[c] >= 0) held[new_index[c]] = 1;
+        if (c >= 0 && new_index[c] >= 0 && !held[new_index[c]]) {
+          held[new_index[c]] = 1;
+          ++n_held;
+        }
       }
     }
+    if (n_held > kMostHeld * static_cast<double>(n)) return false;
   }
   const auto n_points = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
