@@ -104,7 +104,7 @@ void BM_HydroOperator(benchmark::State& state) {
   HydroOperator hydro(make_riemann_solver("dukowicz"),
                       state.range(0) ? Reconstruction::muscl : Reconstruction::first_order);
   CellCoupling coupling;
-  coupling.prepare(mesh, points, p, false);
+  coupling.prepare(mesh, points, p, false, true);
   const Particles initial = p;
   for (auto _ : state) {
     hydro.apply(1e-9, mesh, points, coupling, PlanarCoordinates(), materials, p);
@@ -136,7 +136,7 @@ void BM_DeviatoricOperator(benchmark::State& state) {
   PointPositions points;
   build_voronoi_mesh(p, kBox, mesh, points);
   CellCoupling coupling;
-  coupling.prepare(mesh, points, p, false);
+  coupling.prepare(mesh, points, p, false, true);
   const std::vector<double> face_velocity(mesh.n_faces(), 0.0);
   const std::vector<std::uint8_t> no_parting(mesh.n_faces(), 0);
   DeviatoricOperator deviatoric;

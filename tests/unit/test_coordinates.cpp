@@ -85,7 +85,7 @@ Patch make_setup(const MaterialTable& materials, const Coordinates& coordinates,
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     s.particles.mass[i] = s.particles.density[i] * volume[i];
   update_equation_of_state(s.particles, materials);
-  s.coupling.prepare(s.mesh, s.points, s.particles, false);
+  s.coupling.prepare(s.mesh, s.points, s.particles, false, true);
   return s;
 }
 

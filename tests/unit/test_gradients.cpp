@@ -52,6 +52,37 @@ TEST(LeastSquaresGradient, ExactForLinearFieldsOnARandomMesh) {
   }
 }
 
+TEST(LeastSquaresGradient, SkippedCellsGetZeroAndTheOthersTheSameBitForBit) {
+  RandomMesh r(23);
+  CellStencil stencil;
+  stencil.build(r.mesh, r.points, r.all_coupled);
+  LeastSquaresGradient every, some;
+  every.prepare(r.mesh, r.points, stencil);
+  std::vector<std::uint8_t> skip(r.mesh.n_cells);
+  for (std::size_t c = 0; c < skip.size(); ++c) skip[c] = r.points.x[c] < 0.7 ? 1 : 0;
+  some.prepare(r.mesh, r.points, stencil, skip);
+  const std::vector<double> a = r.sample(smooth_bump), b = r.sample(linear);
+  std::vector<double> ax, ay, bx, by, sax, say, sbx, sby;
+  every.gradients(r.mesh, stencil, {{&a, &ax, &ay}, {&b, &bx, &by}});
+  some.gradients(r.mesh, stencil, {{&a, &sax, &say}, {&b, &sbx, &sby}});
+  for (std::size_t c = 0; c < skip.size(); ++c) {
+    if (skip[c]) {
+      EXPECT_EQ(sax[c], 0.0);
+      EXPECT_EQ(sby[c], 0.0);
+    } else {
+      EXPECT_EQ(sax[c], ax[c]);
+      EXPECT_EQ(say[c], ay[c]);
+      EXPECT_EQ(sbx[c], bx[c]);
+      EXPECT_EQ(sby[c], by[c]);
+    }
+  }
+  // Two fields in one pass are each the same as alone.
+  std::vector<double> lone_x, lone_y;
+  every.gradient(r.mesh, stencil, a, lone_x, lone_y);
+  EXPECT_EQ(lone_x, ax);
+  EXPECT_EQ(lone_y, ay);
+}
+
 TEST(LeastSquaresGradient, UncoupledNeighboursAreIgnored) {
   // Cells left of x = 1 see a field that jumps by 100 across it only through faces that are
   // not coupled: their gradients must be those of their own side's linear field.

@@ -121,7 +121,7 @@ TEST(DeviatoricOperator, StressOfARigidlyRotatingBlockRotatesAsATensor) {
   PointPositions points;
   build_voronoi_mesh(p, box, mesh, points);
   CellCoupling coupling;
-  coupling.prepare(mesh, points, p, false);
+  coupling.prepare(mesh, points, p, false, true);
   const double spin = 1.0e4, steps = 400, dt = 0.5 * M_PI / spin / steps;
   std::vector<double> face_velocity(mesh.n_faces());
   const std::vector<std::uint8_t> no_parting(mesh.n_faces(), 0);

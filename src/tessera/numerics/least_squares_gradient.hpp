@@ -8,6 +8,7 @@
 // over contiguous arrays: grad phi_c = sum_k (S_k M^-1 d_k)(phi_k - phi_c).
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <vector>
 
 #include "tessera/mesh/geometry.hpp"
@@ -26,9 +27,11 @@ struct FieldGradient {
 class LeastSquaresGradient {
  public:
   // Factorises M for every cell and stores the weights; call once per step after the
-  // geometry changes.
-  // The stencil gives the coupled neighbours (CellStencil::build).
-  void prepare(const Mesh& mesh, const PointPositions& points, const CellStencil& stencil);
+  // geometry changes. The stencil gives the coupled neighbours (CellStencil::build). With
+  // `skip`, the cells marked in it (per cell, 1 = skip) have no gradient: it is zero, and not
+  // worked out (cells whose gradients no operator reads).
+  void prepare(const Mesh& mesh, const PointPositions& points, const CellStencil& stencil,
+               std::span<const std::uint8_t> skip = {});
 
   // Gradient of a field given at all points (cells then ghosts). A cell whose coupled
   // neighbours all lie on one line gets a zero gradient.
@@ -44,6 +47,7 @@ class LeastSquaresGradient {
  private:
   // Per entry of mesh.cell_faces: S_k M^-1 d_k (zero when not coupled or M is singular).
   std::vector<double> weight_x_, weight_y_;
+  std::vector<std::uint8_t> skip_;  // per cell: no gradient (empty: every cell has one)
 };
 
 }  // namespace tessera

@@ -3,7 +3,8 @@
 namespace tessera {
 
 void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
-                           const Particles& particles, bool frictionless_interfaces) {
+                           const Particles& particles, bool frictionless_interfaces,
+                           bool void_gradients) {
   const auto n_faces = static_cast<long>(mesh.n_faces());
   face_kind.resize(n_faces);
   face_coupled.resize(n_faces);
@@ -27,7 +28,8 @@ void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
     face_coupled[f] = kind == FaceKind::interior || kind == FaceKind::wall || kind == FaceKind::outflow;
   }
   stencil.build(mesh, points, face_coupled);
-  gradient.prepare(mesh, points, stencil);
+  gradient.prepare(mesh, points, stencil,
+                   void_gradients ? std::span<const std::uint8_t>() : std::span<const std::uint8_t>(particles.is_void));
 }
 
 }  // namespace tessera

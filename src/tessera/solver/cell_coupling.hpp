@@ -35,8 +35,11 @@ struct CellCoupling {
 
   // frictionless_interfaces: faces between different materials are slip interfaces, across
   // which gradients do not reach either (each side may slide or part from the other).
+  // void_gradients: whether the void cells' gradients are read (a void with hydrodynamics,
+  // motion = "paper"); the kinematic void's are not (its faces carry nothing, and a free
+  // surface's flux takes the material's side alone), so they are left out: zero.
   void prepare(const Mesh& mesh, const PointPositions& points, const Particles& particles,
-               bool frictionless_interfaces);
+               bool frictionless_interfaces, bool void_gradients);
   // The gradients of fields given at all points (cells then ghosts), in one pass.
   void gradients_of(const Mesh& mesh, std::initializer_list<FieldGradient> fields) const {
     gradient.gradients(mesh, stencil, fields);

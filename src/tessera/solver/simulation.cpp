@@ -198,7 +198,8 @@ double Simulation::step(double max_dt) {
   old_v_ = particles_.v;
   clock.lap(timings_.timestep);
   try {
-    coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces);
+    coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces,
+                      run_.void_control.motion == VoidMotion::paper);
     clock.lap(timings_.coupling);
     hydro_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_, particles_);
     boundary_flow_.add_pressure_fluxes(dt, mesh_, *coordinates_, particles_,
