@@ -110,6 +110,41 @@ TEST(LeastSquaresGradient, UncoupledNeighboursAreIgnored) {
   EXPECT_GT(checked, 1400);
 }
 
+TEST(LeastSquaresGradient, NeighboursNearlyOnOneLineGiveTheGradientAlongItAndNoneAcross) {
+  // A cell coupled only to its left and right neighbours, both raised by 1e-3 of the spacing:
+  // the data fix the gradient along the line and not across it. For f = x^2 the full inverse
+  // would give df/dy = h / 1e-3 (1,000 spacings' worth of the field, from the curvature
+  // alone); the gradient across must be none, and along the line the centred difference.
+  const Domain d{0.0, 1.0, 0.0, 1.0};
+  const int n_side = 9;
+  const double h = 1.0 / n_side;
+  Particles p;
+  for (int j = 0; j < n_side; ++j)
+    for (int i = 0; i < n_side; ++i) p.add((i + 0.5) * h, (j + 0.5) * h, 0, 0, 1, 1, 1, 0, false);
+  const int c = 4 * n_side + 4, left = c - 1, right = c + 1;
+  p.y[left] += 1e-3 * h;
+  p.y[right] += 1e-3 * h;
+  Mesh mesh;
+  PointPositions points;
+  build_voronoi_mesh(p, d, mesh, points);
+  std::vector<std::uint8_t> coupled(mesh.n_faces(), 0);
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+    const int f = mesh.cell_faces[k];
+    const int nb = mesh.neighbour(f, c);
+    if (nb == left || nb == right) coupled[f] = 1;
+  }
+  CellStencil stencil;
+  stencil.build(mesh, points, coupled);
+  LeastSquaresGradient gradient;
+  gradient.prepare(mesh, points, stencil);
+  std::vector<double> field(mesh.n_points()), gx, gy;
+  for (std::size_t i = 0; i < field.size(); ++i) field[i] = points.x[i] * points.x[i];
+  gradient.gradient(mesh, stencil, field, gx, gy);
+  const double x0 = points.x[c];
+  EXPECT_NEAR(gx[c], 2.0 * x0, 1e-3 * 2.0 * x0);  // (f(x0+h) - f(x0-h)) / 2h, along a line 1e-3 off x
+  EXPECT_NEAR(gy[c], 0.0, 1e-3 * 2.0 * x0);
+}
+
 TEST(BarthJespersen, LeavesLinearFieldsAloneInTheInterior) {
   RandomMesh r(3);
   LeastSquaresGradient gradient;

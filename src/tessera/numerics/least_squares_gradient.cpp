@@ -1,11 +1,48 @@
 #include "tessera/numerics/least_squares_gradient.hpp"
 
+#include <cmath>
+
 namespace tessera {
 
 namespace {
-// det M below this fraction of (trace M)^2 means the neighbours are (nearly) collinear.
-constexpr double kSingularFraction = 1e-10;
+// M's smaller eigenvalue below this fraction of its larger one: the neighbours lie (nearly) on
+// one line (a ligament one cell thick, a fragment's pair of cells), so the data do not fix the
+// gradient across it, and the full inverse would amplify round-off and any scatter across the
+// line by up to 1 / sqrt of the ratio (docs/method.md, "Reconstruction and limiting"). The
+// Voronoi cells of a lattice compressed 30:1 along one axis sit at this ratio.
+constexpr double kIllConditioned = 1e-3;
+
+// M^-1, or where M is ill-conditioned its pseudo-inverse along its principal direction alone
+// (the gradient along the line of the neighbours, exact for linear fields, and none across).
+void inverse_or_principal(double mxx, double mxy, double myy, double& ixx, double& ixy, double& iyy) {
+  const double det = mxx * myy - mxy * mxy;
+  const double half_trace = 0.5 * (mxx + myy);
+  const double spread = std::hypot(0.5 * (mxx - myy), mxy);
+  const double largest = half_trace + spread, smallest = half_trace - spread;
+  if (smallest > kIllConditioned * largest && det > 0.0) {
+    ixx = myy / det;
+    ixy = -mxy / det;
+    iyy = mxx / det;
+    return;
+  }
+  ixx = ixy = iyy = 0.0;
+  if (!(largest > 0.0)) return;  // no coupled neighbour
+  // The principal eigenvector e of M: (mxy, largest - mxx) or (largest - myy, mxy), whichever
+  // is the longer (both are e, up to length, when M is not diagonal).
+  double ex = mxy, ey = largest - mxx;
+  if (std::hypot(largest - myy, mxy) > std::hypot(ex, ey)) {
+    ex = largest - myy;
+    ey = mxy;
+  }
+  const double length2 = ex * ex + ey * ey;
+  if (!(length2 > 0.0)) return;
+  const double scale = 1.0 / (largest * length2);  // M+ = e e^T / (lambda |e|^2)
+  ixx = scale * ex * ex;
+  ixy = scale * ex * ey;
+  iyy = scale * ey * ey;
 }
+
+}  // namespace
 
 void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& points,
                                    const CellStencil& stencil, std::span<const std::uint8_t> skip) {
@@ -29,11 +66,8 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
       mxy += w * dx * dy;
       myy += w * dy * dy;
     }
-    const double det = mxx * myy - mxy * mxy;
-    const double trace = mxx + myy;
-    const bool singular = det <= kSingularFraction * trace * trace;
-    const double ixx = singular ? 0.0 : myy / det, ixy = singular ? 0.0 : -mxy / det,
-                 iyy = singular ? 0.0 : mxx / det;
+    double ixx, ixy, iyy;
+    inverse_or_principal(mxx, mxy, myy, ixx, ixy, iyy);
     for (int k = begin; k < end; ++k) {
       const int nb = stencil.neighbour[k];
       if (nb == c) {

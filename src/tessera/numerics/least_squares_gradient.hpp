@@ -34,7 +34,7 @@ class LeastSquaresGradient {
                std::span<const std::uint8_t> skip = {});
 
   // Gradient of a field given at all points (cells then ghosts). A cell whose coupled
-  // neighbours all lie on one line gets a zero gradient.
+  // neighbours lie (nearly) on one line gets the gradient along that line and none across it.
   void gradient(const Mesh& mesh, const CellStencil& stencil, const std::vector<double>& field,
                 std::vector<double>& grad_x, std::vector<double>& grad_y) const {
     gradients(mesh, stencil, {{&field, &grad_x, &grad_y}});
@@ -45,7 +45,8 @@ class LeastSquaresGradient {
                  std::initializer_list<FieldGradient> fields) const;
 
  private:
-  // Per entry of mesh.cell_faces: S_k M^-1 d_k (zero when not coupled or M is singular).
+  // Per entry of mesh.cell_faces: S_k M^-1 d_k (zero when not coupled; M's pseudo-inverse
+  // along its principal direction when the neighbours lie nearly on one line).
   std::vector<double> weight_x_, weight_y_;
   std::vector<std::uint8_t> skip_;  // per cell: no gradient (empty: every cell has one)
 };
