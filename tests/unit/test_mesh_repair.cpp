@@ -108,6 +108,20 @@ TEST(MeshRepair, TrianglesTurnedOverByTheMotionAreHandledOneByOne) {
                true);
 }
 
+TEST(MeshRepair, AMotionThatTurnsTooManyTrianglesOverIsBuiltAfresh) {
+  // Nudges of 40 % of the spacing: far more than 5 % of the points would have to be held.
+  check_repair(lattice(kBox, 50, 40, 0.25, 6), kBox,
+               [](Particles& p, int round) {
+                 std::mt19937 rng(200 + round);
+                 std::uniform_real_distribution<double> nudge(-0.008, 0.008);
+                 for (std::size_t i = 0; i < p.size(); ++i) {
+                   p.x[i] = std::clamp(p.x[i] + nudge(rng), 1e-4, 1.0 - 1e-4);
+                   p.y[i] = std::clamp(p.y[i] + nudge(rng), 1e-4, 0.8 - 1e-4);
+                 }
+               },
+               false);
+}
+
 TEST(MeshRepair, GhostsComingAndGoingAtTheWallsGiveTheFreshMesh) {
   // A shear along the walls carries particles into and out of the ghost band.
   check_repair(lattice(kBox, 50, 40, 0.2, 9), kBox,
