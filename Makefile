@@ -26,7 +26,7 @@ test: build
 bench: build
 	$(BUILD)/tessera_bench
 
-# The paper's three problems in full (about 1 h 10 min), then docs/validation.md from them. A
+# The paper's three problems in full (about 22 min), then docs/validation.md from them. A
 # script whose run fails still writes its section (the failure said in it), and the next goes on.
 validate: build
 	-validation/shell_collapse.py --run --report --tessera $(BUILD)/tessera

@@ -41,9 +41,9 @@ this file by hand: run `make validate` (every run, then this report) or `make re
 report from the runs already in `out/`).
 
 `make validate` runs, one thread each, one after the other: the low-velocity impact at its
-five resolutions (about 6.5 min in all on one core, most of it the two finest), the two
-high-velocity impacts (12-17 min each) and the three shells (2-2.5 min each), so about 45 min
-on the machine below; each section gives the wall time of each of its runs.
+five resolutions (about 3.5 min in all on one core, most of it the two finest), the two
+high-velocity impacts (about 7 min each) and the three shells (about 80 s each), so about
+22 min on the machine below; each section gives the wall time of each of its runs.
 """
 
 
