@@ -168,13 +168,16 @@ BENCHMARK(BM_SodDeckSteps)->Unit(benchmark::kMillisecond)->Iterations(20);
 // N_recon 3) or 76,800 particles (Arg 240, N_recon 8), 60 steps from the start: particle-steps
 // per second and each phase's share of the step (solver/step_timings.hpp) as counters, in
 // milliseconds per step. OMP_NUM_THREADS sets the threads.
-void BM_LowVelocityImpactPhases(benchmark::State& state) {
-  const int nx = static_cast<int>(state.range(0));
+// examples/lv_impact.toml with nx particles across (spacing 30 mm / nx) and Table VI's N_recon.
+Problem lv_impact_problem(int nx) {
   const double h = 0.030 / nx;
-  const int rebuild_every = nx >= 240 ? 8 : 3;
-  std::vector<std::string> overrides = {fmt::format("run.mesh_rebuild_every={}", rebuild_every)};
+  std::vector<std::string> overrides = {fmt::format("run.mesh_rebuild_every={}", nx >= 240 ? 8 : 3)};
   for (int r = 0; r < 3; ++r) overrides.push_back(fmt::format("region[{}].spacing={}", r, h));
-  const Problem problem = load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
+  return load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
+}
+
+void BM_LowVelocityImpactPhases(benchmark::State& state) {
+  const Problem problem = lv_impact_problem(static_cast<int>(state.range(0)));
   constexpr int kSteps = 60;
   StepTimings phases;
   long particle_steps = 0;
@@ -211,22 +214,25 @@ long run_to_end(Simulation& sim, double end_time) {
   return particle_steps;
 }
 
+// Runs the problem to its end time, its rate (particle-steps per second) as counter `rate`.
+void run_whole(benchmark::State& state, const Problem& problem, const char* rate) {
+  long particle_steps = 0;
+  for (auto _ : state) {
+    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+    particle_steps += run_to_end(sim, problem.run.end_time);
+  }
+  state.counters["particles"] = static_cast<double>(problem.particles.size());
+  state.counters[rate] = benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
+}
+
 // The Sod problem of the comparison with RICH (bench/sod_square.toml: second order, the mesh
 // rebuilt every step) to t = 0.225 at 100 x 100 (Arg 100) or 200 x 200 particles (Arg 200):
 // cell-updates per second (RICH: 0.15 M per core at 100 x 100).
 void BM_SodSquareWhole(benchmark::State& state) {
   const double h = 1.0 / static_cast<double>(state.range(0));
-  const Problem problem = load_deck(TESSERA_SOURCE_DIR "/bench/sod_square.toml",
-                                    {fmt::format("region[0].spacing={}", h),
-                                     fmt::format("region[1].spacing={}", h)});
-  long cell_updates = 0;
-  for (auto _ : state) {
-    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
-    cell_updates += run_to_end(sim, problem.run.end_time);
-  }
-  state.counters["particles"] = static_cast<double>(problem.particles.size());
-  state.counters["cell_updates_per_s"] =
-      benchmark::Counter(static_cast<double>(cell_updates), benchmark::Counter::kIsRate);
+  run_whole(state, load_deck(TESSERA_SOURCE_DIR "/bench/sod_square.toml",
+                             {fmt::format("region[0].spacing={}", h), fmt::format("region[1].spacing={}", h)}),
+            "cell_updates_per_s");
 }
 BENCHMARK(BM_SodSquareWhole)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1);
 
@@ -234,19 +240,7 @@ BENCHMARK(BM_SodSquareWhole)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iter
 // particles (Arg 240, N_recon 8), as BM_LowVelocityImpactPhases but every step of it (no
 // outputs): wall time and particle-steps per second.
 void BM_LowVelocityImpactWhole(benchmark::State& state) {
-  const int nx = static_cast<int>(state.range(0));
-  const double h = 0.030 / nx;
-  std::vector<std::string> overrides = {fmt::format("run.mesh_rebuild_every={}", nx >= 240 ? 8 : 3)};
-  for (int r = 0; r < 3; ++r) overrides.push_back(fmt::format("region[{}].spacing={}", r, h));
-  const Problem problem = load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
-  long particle_steps = 0;
-  for (auto _ : state) {
-    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
-    particle_steps += run_to_end(sim, problem.run.end_time);
-  }
-  state.counters["particles"] = static_cast<double>(problem.particles.size());
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
+  run_whole(state, lv_impact_problem(static_cast<int>(state.range(0))), "particle_steps_per_s");
 }
 BENCHMARK(BM_LowVelocityImpactWhole)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -11,21 +11,12 @@
 
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
+#include "jittered_lattice.hpp"
 
 namespace tessera {
 namespace {
 
-Particles square_lattice(const Domain& d, int nx, int ny, double jitter, unsigned seed) {
-  Particles p;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> shake(-jitter, jitter);
-  const double hx = d.width() / nx, hy = d.height() / ny;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      p.add(d.x_min + (i + 0.5 + shake(rng)) * hx, d.y_min + (j + 0.5 + shake(rng)) * hy, 0, 0,
-            1, 1, 1, 0, false);
-  return p;
-}
+using testing_mesh::jittered_lattice;
 
 Particles random_points(const Domain& d, int n, unsigned seed) {
   Particles p;
@@ -95,12 +86,12 @@ TEST(VoronoiMesh, RandomPointsCloseInsideTheBox) {
 
 TEST(VoronoiMesh, JitteredLatticeCloses) {
   const Domain d{0.0, 1.0, 0.0, 1.0};
-  expect_consistent(build(square_lattice(d, 40, 40, 0.2, 7), d), d);
+  expect_consistent(build(jittered_lattice(d, 40, 40, 0.2, 7), d), d);
 }
 
 TEST(VoronoiMesh, ExactSquareLatticeGivesSquareCells) {
   const Domain d{0.0, 2.0, 0.0, 1.0};
-  const Built b = build(square_lattice(d, 40, 20, 0.0, 0), d);
+  const Built b = build(jittered_lattice(d, 40, 20, 0.0, 0), d);
   expect_consistent(b, d);
   const double h = 0.05;
   for (std::size_t c = 0; c < b.mesh.n_cells; ++c) {
@@ -170,7 +161,7 @@ TEST(VoronoiMesh, MovedVerticesFollowAffineMotionAndStillTileTheBox) {
 
 TEST(VoronoiMesh, TangledMeshIsDetected) {
   const Domain d{0.0, 1.0, 0.0, 1.0};
-  Particles p = square_lattice(d, 10, 10, 0.0, 0);
+  Particles p = jittered_lattice(d, 10, 10, 0.0, 0);
   Built b = build(p, d);
   std::swap(p.x[44], p.x[45]);  // two neighbours pass through each other
   update_point_positions(p, b.mesh, b.points);
@@ -181,7 +172,7 @@ TEST(VoronoiMesh, TangledMeshIsDetected) {
 // reaches a face of any other cell still invalidates the mesh.
 TEST(VoronoiMesh, CellsAllowedToTangleOnlyAmongThemselves) {
   const Domain d{0.0, 1.0, 0.0, 1.0};
-  Particles p = square_lattice(d, 10, 10, 0.0, 0);
+  Particles p = jittered_lattice(d, 10, 10, 0.0, 0);
   Built b = build(p, d);
   std::swap(p.x[44], p.x[45]);
   update_point_positions(p, b.mesh, b.points);

@@ -10,21 +10,12 @@
 
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
+#include "jittered_lattice.hpp"
 
 namespace tessera {
 namespace {
 
-Particles lattice(const Domain& d, int nx, int ny, double jitter, unsigned seed) {
-  Particles p;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> shake(-jitter, jitter);
-  const double hx = d.width() / nx, hy = d.height() / ny;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      p.add(d.x_min + (i + 0.5 + shake(rng)) * hx, d.y_min + (j + 0.5 + shake(rng)) * hy, 0, 0,
-            1, 1, 1, 0, false);
-  return p;
-}
+using testing_mesh::jittered_lattice;
 
 // Every array of the two meshes and point sets, element by element.
 void expect_identical(const Mesh& a, const PointPositions& pa, const Mesh& b, const PointPositions& pb) {
@@ -81,12 +72,12 @@ void swirl(Particles& p, int round) {
 }
 
 TEST(MeshRepair, SmoothMotionOfAJitteredLatticeGivesTheFreshMesh) {
-  check_repair(lattice(kBox, 50, 40, 0.25, 3), kBox, swirl, true);
+  check_repair(jittered_lattice(kBox, 50, 40, 0.25, 3), kBox, swirl, true);
 }
 
 TEST(MeshRepair, ExactSquareLatticeWithPartOfItMovingGivesTheFreshMesh) {
   // Co-circular cells everywhere: the ties are CGAL's symbolic perturbation, the same both ways.
-  check_repair(lattice(kBox, 50, 40, 0.0, 0), kBox,
+  check_repair(jittered_lattice(kBox, 50, 40, 0.0, 0), kBox,
                [](Particles& p, int round) {
                  for (std::size_t i = 0; i < p.size(); ++i)
                    if (p.x[i] > 0.6) p.y[i] += 0.0013 * (round + 1) * (p.x[i] - 0.6);
@@ -96,7 +87,7 @@ TEST(MeshRepair, ExactSquareLatticeWithPartOfItMovingGivesTheFreshMesh) {
 
 TEST(MeshRepair, TrianglesTurnedOverByTheMotionAreHandledOneByOne) {
   // Random nudges of 8 % of the spacing turn some of the jittered lattice's thin triangles over.
-  check_repair(lattice(kBox, 50, 40, 0.25, 5), kBox,
+  check_repair(jittered_lattice(kBox, 50, 40, 0.25, 5), kBox,
                [](Particles& p, int round) {
                  std::mt19937 rng(100 + round);
                  std::uniform_real_distribution<double> nudge(-0.0016, 0.0016);
@@ -110,7 +101,7 @@ TEST(MeshRepair, TrianglesTurnedOverByTheMotionAreHandledOneByOne) {
 
 TEST(MeshRepair, AMotionThatTurnsTooManyTrianglesOverIsBuiltAfresh) {
   // Nudges of 40 % of the spacing: far more than 5 % of the points would have to be held.
-  check_repair(lattice(kBox, 50, 40, 0.25, 6), kBox,
+  check_repair(jittered_lattice(kBox, 50, 40, 0.25, 6), kBox,
                [](Particles& p, int round) {
                  std::mt19937 rng(200 + round);
                  std::uniform_real_distribution<double> nudge(-0.008, 0.008);
@@ -124,7 +115,7 @@ TEST(MeshRepair, AMotionThatTurnsTooManyTrianglesOverIsBuiltAfresh) {
 
 TEST(MeshRepair, GhostsComingAndGoingAtTheWallsGiveTheFreshMesh) {
   // A shear along the walls carries particles into and out of the ghost band.
-  check_repair(lattice(kBox, 50, 40, 0.2, 9), kBox,
+  check_repair(jittered_lattice(kBox, 50, 40, 0.2, 9), kBox,
                [](Particles& p, int) {
                  for (std::size_t i = 0; i < p.size(); ++i) {
                    p.x[i] += 0.004 * std::sin(6.0 * p.y[i]);
@@ -138,7 +129,7 @@ TEST(MeshRepair, PeriodicSeamGivesTheFreshMesh) {
   Domain d = kBox;
   d.boundary[static_cast<int>(Side::x_min)] = BoundaryKind::periodic;
   d.boundary[static_cast<int>(Side::x_max)] = BoundaryKind::periodic;
-  check_repair(lattice(d, 50, 40, 0.2, 4), d,
+  check_repair(jittered_lattice(d, 50, 40, 0.2, 4), d,
                [&](Particles& p, int) {
                  for (std::size_t i = 0; i < p.size(); ++i) {
                    p.x[i] += 0.003;
@@ -149,7 +140,7 @@ TEST(MeshRepair, PeriodicSeamGivesTheFreshMesh) {
 }
 
 TEST(MeshRepair, NewParticlesAreBuiltAfresh) {
-  check_repair(lattice(kBox, 30, 20, 0.2, 1), kBox,
+  check_repair(jittered_lattice(kBox, 30, 20, 0.2, 1), kBox,
                [](Particles& p, int round) {
                  p.add(0.31 + 0.1 * round, 0.4001, 0, 0, 1, 1, 1, 0, true);  // a new (void) particle
                },
