@@ -133,13 +133,27 @@ TEST(Spall, ASpallStrengthAboveTheTensionLeavesTheTargetWhole) {
 }
 
 // [void] open_cracks = false: the cracks stay as stretched cells. A flyer at 2 km/s then runs
-// through its spall (with void moving into the cracks its fragment field stops the run at 0.74
-// us: docs/method.md, "Spall"), conserving energy.
+// through its spall, conserving energy.
 TEST(Spall, WithoutCrackVoidAFastImpactSpallsAndConserves) {
   const SpallRun run = run_spall(1.0e9, {"region[1].velocity=[2000.0, 0.0]", "void.open_cracks=false"});
   std::printf("spall at 2 km/s without crack void: %ld failed, energy change %.2e\n", run.failed,
               (run.end.total_energy - run.start.total_energy) / run.start.total_energy);
   EXPECT_GT(run.failed, 0);
+  expect_conserved(run);
+}
+
+// With void moving into the cracks (the default), the 2 km/s fragment field used to stop the run
+// at 0.74 us: cells beside a crack left with coupled neighbours nearly on one line got stress
+// gradients worth TPa of traction (docs/method.md, "Spall"; numerics/least_squares_gradient).
+// It must run through, with void in its cracks, conserving energy.
+TEST(Spall, WithCrackVoidAFastImpactRunsThroughItsFragmentsAndConserves) {
+  const SpallRun run = run_spall(1.0e9, {"region[1].velocity=[2000.0, 0.0]"});
+  std::printf("spall at 2 km/s with crack void: %ld failed, %ld void particles added, energy "
+              "change %.2e\n",
+              run.failed, run.void_added,
+              (run.end.total_energy - run.start.total_energy) / run.start.total_energy);
+  EXPECT_GT(run.failed, 0);
+  EXPECT_GT(run.void_added, 0);
   expect_conserved(run);
 }
 
