@@ -6,7 +6,6 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
-#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -31,6 +30,17 @@ constexpr int kFramePoints = 4;
 // insertion, dearer than its share of a fresh build).
 constexpr int kHoldPasses = 8;
 constexpr double kMostHeld = 0.05;
+
+// The frame: a square centred on the box, ten times its size plus the ghosts' margin, as
+// x_min, x_max, y_min, y_max.
+void frame_around(const Domain& box, double margin, double out[4]) {
+  const double half = 10.0 * std::max(box.width(), box.height()) + 2.0 * margin;
+  const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
+  out[0] = cx - half;
+  out[1] = cx + half;
+  out[2] = cy - half;
+  out[3] = cy + half;
+}
 
 }  // namespace
 
@@ -57,7 +67,6 @@ struct DelaunayTriangulation::State {
   std::vector<std::uint8_t> flip_edge;
   std::vector<std::pair<FaceHandle, int>> to_test;
 
-  void frame_points(const Domain& box, double margin, double out[4]) const;
   void build_fresh(const PointPositions& points, const double frame_box[4]);
   bool repair(const PointPositions& points, std::size_t n_real, std::span<const long> ghost_keys,
               const TriangleArrays& last);
@@ -65,17 +74,6 @@ struct DelaunayTriangulation::State {
   Point position(const PointPositions& points, int last_index) const;
   void copy_out(std::size_t n_points, TriangleArrays& out);
 };
-
-// A square frame centred on the box, ten times its size plus the ghosts' margin.
-void DelaunayTriangulation::State::frame_points(const Domain& box, double margin,
-                                                double out[4]) const {
-  const double half = 10.0 * std::max(box.width(), box.height()) + 2.0 * margin;
-  const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
-  out[0] = cx - half;
-  out[1] = cx + half;
-  out[2] = cy - half;
-  out[3] = cy + half;
-}
 
 void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
                                                const double frame_box[4]) {
@@ -303,7 +301,7 @@ TriangulationKind DelaunayTriangulation::triangulate(const PointPositions& point
                                                      TriangleArrays& out) {
   State& s = *state_;
   double frame[4];
-  s.frame_points(box, margin, frame);
+  frame_around(box, margin, frame);
   const bool same_frame = std::equal(frame, frame + 4, s.frame);
   const bool same_particles =
       s.valid && real_ids.size() == s.real_ids.size() &&

@@ -5,7 +5,6 @@
 #include <numeric>
 #include <string>
 #include <tuple>
-#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -225,7 +224,9 @@ class Builder {
   // vertex of its triangle is numbered here).
   std::vector<int> ring_offset_, ring_triangle_;
   std::vector<std::uint8_t> ring_corner_, ring_role_;
-  std::vector<int> faces_made_, vertices_made_;  // per real point, then their prefix sums
+  // Per real point: the faces and vertices it numbers and the faces of its cell, then (made
+  // offsets by prefix sums) the first face and vertex it numbers.
+  std::vector<int> faces_made_, vertices_made_, cell_face_count_;
   static constexpr std::uint8_t kFace = 1, kOwnedFace = 2, kOwnedVertex = 4;
   double spacing_ = 0.0;
 };
@@ -371,7 +372,7 @@ void Builder::write_ring(int i) {
               ring_triangle_.begin() + begin + m);
   std::rotate(ring_corner_.begin() + begin, ring_corner_.begin() + begin + start,
               ring_corner_.begin() + begin + m);
-  int faces = 0, vertices = 0;
+  int faces = 0, vertices = 0, cell_faces = 0;
   for (int s = 0; s < m; ++s) {
     const int tri = ring_triangle_[begin + s], k = ring_corner_[begin + s];
     const int next = tri_.neighbour[3 * tri + next_corner(k)];
@@ -387,11 +388,13 @@ void Builder::write_ring(int i) {
     for (int q = 0; q < s && first_of_set; ++q) first_of_set = root_[ring_triangle_[begin + q]] != root;
     if (first_of_set) role |= kOwnedVertex;
     ring_role_[begin + s] = role;
+    cell_faces += role & kFace ? 1 : 0;
     faces += role & kOwnedFace ? 1 : 0;
     vertices += first_of_set ? 1 : 0;
   }
   faces_made_[n] = faces;
   vertices_made_[n] = vertices;
+  cell_face_count_[n] = cell_faces;
 }
 
 // Numbers faces and vertices in the order a walk over the particles, each around its ring,
@@ -407,20 +410,24 @@ void Builder::number_vertices_and_faces() {
   ring_triangle_.resize(ring_offset_[n]);
   ring_corner_.resize(ring_offset_[n]);
   ring_role_.resize(ring_offset_[n]);
-  faces_made_.resize(n + 1);
-  vertices_made_.resize(n + 1);
+  faces_made_.resize(n);
+  vertices_made_.resize(n);
+  cell_face_count_.resize(n);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) write_ring(static_cast<int>(i));
   // Prefix sums: the first face and vertex each particle numbers; the cells' face offsets.
   mesh_->cell_face_offset.resize(n + 1);
-  int face_total = 0, vertex_total = 0;
+  int face_total = 0, vertex_total = 0, cell_face_total = 0;
   for (long i = 0; i < n; ++i) {
     const int faces = faces_made_[i], vertices = vertices_made_[i];
     faces_made_[i] = face_total;
     vertices_made_[i] = vertex_total;
+    mesh_->cell_face_offset[i] = cell_face_total;
     face_total += faces;
     vertex_total += vertices;
+    cell_face_total += cell_face_count_[i];
   }
+  mesh_->cell_face_offset[n] = cell_face_total;
   vertex_triangle_.resize(vertex_total);
   vertex_of_root_.resize(tri_.size());
 #pragma omp parallel for schedule(static)
@@ -456,13 +463,7 @@ void Builder::number_vertices_and_faces() {
     }
   }
   // Every cell's faces, its own and its lower neighbours'.
-  int total = 0;
-  for (long i = 0; i < n; ++i) {
-    mesh_->cell_face_offset[i] = total;
-    for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s) total += ring_role_[s] & kFace ? 1 : 0;
-  }
-  mesh_->cell_face_offset[n] = total;
-  mesh_->cell_faces.resize(total);
+  mesh_->cell_faces.resize(cell_face_total);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     int k = mesh_->cell_face_offset[i];

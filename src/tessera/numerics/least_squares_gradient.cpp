@@ -51,10 +51,9 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
   weight_x_.resize(entries);
   weight_y_.resize(entries);
   skip_.assign(skip.begin(), skip.end());
-  const bool any_skipped = !skip_.empty();
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
-    if (any_skipped && skip_[c]) continue;
+    if (skipped(c)) continue;
     const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
     double mxx = 0.0, mxy = 0.0, myy = 0.0;
     for (int k = begin; k < end; ++k) {
@@ -92,10 +91,9 @@ void LeastSquaresGradient::gradients(const Mesh& mesh, const CellStencil& stenci
   const int* neighbour = stencil.neighbour.data();
   const double* wx = weight_x_.data();
   const double* wy = weight_y_.data();
-  const bool any_skipped = !skip_.empty();
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
-    if (any_skipped && skip_[c]) {
+    if (skipped(c)) {
       for (const FieldGradient& f : fields) (*f.grad_x)[c] = (*f.grad_y)[c] = 0.0;
       continue;
     }

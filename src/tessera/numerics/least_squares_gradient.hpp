@@ -43,6 +43,8 @@ class LeastSquaresGradient {
   // the same, bit for bit, as alone.
   void gradients(const Mesh& mesh, const CellStencil& stencil,
                  std::initializer_list<FieldGradient> fields) const;
+  // Whether cell c was left out at prepare() (its gradients are zero).
+  bool skipped(long c) const { return !skip_.empty() && skip_[static_cast<std::size_t>(c)] != 0; }
 
  private:
   // Per entry of mesh.cell_faces: S_k M^-1 d_k (zero when not coupled; M's pseudo-inverse

@@ -52,11 +52,9 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
                                {&q.pressure, &q.pressure_gx, &q.pressure_gy},
                                {&q.velocity_x, &q.velocity_x_gx, &q.velocity_x_gy},
                                {&q.velocity_y, &q.velocity_y_gx, &q.velocity_y_gy}});
-  // The kinematic void's gradients are not worked out (solver/cell_coupling.hpp): zero.
-  const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
-    if (!void_has_hydro && particles.is_void[c]) continue;
+    if (coupling.gradient.skipped(c)) continue;  // no gradient to limit (solver/cell_coupling.hpp)
     const int ci = static_cast<int>(c);
     // Round-off levels of each field: relative to the density, to the pressure scale
     // rho c^2 (a cold solid has p = 0), and to the signal speed plus flow speed.
