@@ -131,7 +131,7 @@ std::size_t count_material_density(const Problem& problem, double density) {
 // its numbers come from, and has a strength model when it has a strength table.
 TEST(Deck, EveryLibraryEntryLoadsAndNamesItsSource) {
   const MaterialLibrary library = load_material_library(material_library_path());
-  ASSERT_GE(library.names().size(), 17u);
+  ASSERT_GE(library.names().size(), 18u);
   for (const std::string& name : library.names()) {
     SCOPED_TRACE(name);
     const toml::table& entry = *library.entry(name);
