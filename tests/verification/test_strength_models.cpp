@@ -8,6 +8,8 @@
 //   m of Johnson & Cook 1983 on Table I's A): no particle's stress ever lies outside the flow
 //   stress Y(eps_p, epsdot, T) of its state, the plastic zone carries more than A, and total
 //   energy stays conserved to round-off with the plastic work of that Y.
+// - With work hardening alone the run's plastic work is the sum of V times the integral of
+//   Y d(eps_p) over each particle's plastic strain.
 // Steinberg-Guinan:
 // - With no hardening, pressure or thermal terms Y = Y0 and G = G0 exactly: the run is the
 //   elastic-perfectly plastic one bit for bit.
@@ -97,6 +99,36 @@ TEST(JohnsonCook, HardeningRaisesTheFlowStressAndEnergyIsConserved) {
   EXPECT_GT(strongest, 1.02 * 3.0e8);  // the plastic zone has hardened beyond A
   EXPECT_GT(sim.plastic_work(), 0.0);
   EXPECT_LT(std::abs(energy_change), 1e-12);
+}
+
+// With work hardening alone, Y = A + B eps_p^n, the run's plastic work is the sum over the
+// particles of their volume times the integral of Y d(eps_p) up to their plastic strain,
+// A eps_p + B eps_p^(n+1) / (n+1), within two effects of a few tenths of a percent each: the
+// return takes the flow stress of the step's start (explicit in eps_p, docs/method.md "Strength
+// models"), which counts a step's hardening short (the run's work lower), and the volumes are
+// taken at the end, after the plastic wave compressed each particle by up to 3 % (200 m/s
+// against the 5.3 km/s bulk wave; the sum lower). Observed 0.9955. The perfectly plastic
+// estimate A eps_p would be 26 % short.
+TEST(JohnsonCook, PlasticWorkIsTheIntegralOfTheFlowStressOverThePlasticStrain) {
+  constexpr double kA = 3.0e8, kB = 4.26e8, kN = 0.34;
+  const Simulation sim = run({"material[0].strength.model=\"johnson_cook\"",
+                              fmt::format("material[0].strength.hardening_modulus={}", kB),
+                              fmt::format("material[0].strength.hardening_exponent={}", kN)});
+  const Particles& p = sim.particles();
+  double integral = 0.0, perfectly_plastic = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double eps = p.plastic_strain[i], volume = p.mass[i] / p.density[i];
+    integral += volume * (kA * eps + kB * std::pow(eps, kN + 1.0) / (kN + 1.0));
+    perfectly_plastic += volume * kA * eps;
+  }
+  std::printf("Johnson-Cook, hardening alone: plastic work %.6g J/m, sum of V int Y d(eps_p) %.6g "
+              "J/m (ratio %.4f; A eps_p alone %.4f)\n",
+              sim.plastic_work(), integral, sim.plastic_work() / integral,
+              sim.plastic_work() / perfectly_plastic);
+  ASSERT_GT(integral, 0.0);
+  EXPECT_GT(sim.plastic_work() / integral, 0.98);
+  EXPECT_LT(sim.plastic_work() / integral, 1.03);
+  EXPECT_GT(sim.plastic_work() / perfectly_plastic, 1.1);  // the hardening's work is counted
 }
 
 TEST(SteinbergGuinan, FlowingParticlesCarryTheClosedFormFlowStressOfTheirState) {
