@@ -2,6 +2,8 @@
 // (docs/method.md, "Reconstruction and limiting").
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <random>
 
 #include "tessera/mesh/voronoi_builder.hpp"
@@ -199,6 +201,59 @@ TEST(BarthJespersen, LimitedFaceValuesStayWithinNeighbourBounds) {
     }
   }
   EXPECT_GT(limited, 30);  // the step is limited
+}
+
+// The smoothness test that spares a velocity component the limiter (docs/method.md,
+// "Reconstruction and limiting"): every cell of a linear field is smooth; a field that peaks
+// across y = 0 while it rises along x (as a Cartesian velocity component of a converging shell
+// does across an axis) is smooth along the ridge, where Barth-Jespersen would cut it; a true
+// extremum (the gradient vanishing) and the cells at a step are not smooth.
+TEST(GradientSmoothness, LinearAndRidgeFieldsAreSmoothExtremaAndStepsAreNot) {
+  RandomMesh r(29);
+  LeastSquaresGradient gradient;
+  CellStencil stencil;
+  stencil.build(r.mesh, r.points, r.all_coupled);
+  gradient.prepare(r.mesh, r.points, stencil);
+  auto smooth_cells = [&](const std::vector<double>& field, auto&& counted) {
+    std::vector<double> gx, gy;
+    gradient.gradient(r.mesh, stencil, field, gx, gy);
+    int smooth = 0, cells = 0, limited_smooth = 0;
+    for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
+      if (!counted(r.points.x[c], r.points.y[c])) continue;
+      const int ci = static_cast<int>(c);
+      ++cells;
+      if (!gradient_is_smooth(r.mesh, stencil, gx, gy, ci)) continue;
+      ++smooth;
+      if (barth_jespersen_factor(r.mesh, stencil, field, gx[c], gy[c], ci, 0.0) < 1.0) ++limited_smooth;
+    }
+    return std::array<int, 3>{smooth, cells, limited_smooth};
+  };
+  const auto everywhere = [](double, double) { return true; };
+  const auto linear_field = smooth_cells(r.sample(linear), everywhere);
+  EXPECT_EQ(linear_field[0], linear_field[1]);
+
+  // f = (2 + x)(1 - y^2 / 2): along the ridge |y| < 0.1 every cell is smooth, and the limiter
+  // would have cut some of them (faces above and below that overshoot the ridge; 6 of 36).
+  const auto ridge = [](double x, double y) { return (2.0 + x) * (1.0 - 0.5 * y * y); };
+  const auto on_ridge = smooth_cells(r.sample(ridge), [](double x, double y) {
+    return std::abs(y) < 0.1 && x > 0.1 && x < 1.9;
+  });
+  ASSERT_GT(on_ridge[1], 40);
+  EXPECT_EQ(on_ridge[0], on_ridge[1]);
+  EXPECT_GE(on_ridge[2], 3);
+
+  // The bump's peak at (1, 0): its gradient vanishes, its neighbours' do not.
+  const auto at_peak = smooth_cells(r.sample(smooth_bump), [](double x, double y) {
+    return std::hypot(x - 1.0, y) < 0.03;
+  });
+  ASSERT_GT(at_peak[1], 0);
+  EXPECT_EQ(at_peak[0], 0);
+
+  // A step at x = 1: the cells within a spacing of it are not smooth.
+  const auto step = [](double x, double) { return x < 1.0 ? 0.0 : 1.0; };
+  const auto at_step = smooth_cells(r.sample(step), [](double x, double) { return std::abs(x - 1.0) < 0.03; });
+  ASSERT_GT(at_step[1], 10);
+  EXPECT_EQ(at_step[0], 0);
 }
 
 TEST(GhostValues, MirrorFlipsTheNormalVelocityOnly) {

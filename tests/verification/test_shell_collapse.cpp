@@ -168,8 +168,13 @@ TEST(ShellCollapse, InnerSurfaceStopsAtTheAnalyticRadius) {
   RecordProperty("largest_surface_volume_error", std::to_string(shell.surface_volume_error));
   ASSERT_GT(shell.stop_time, 0.0) << "the shell did not stop by 200 us";
   EXPECT_LT(shell.surface_volume_error, 0.01);
-  EXPECT_NEAR(shell.inner, kStopInner, 0.02 * kStopInner);
-  EXPECT_NEAR(shell.outer, kStopOuter, 0.02 * kStopOuter);
+  // Within 0.2 % of the theory, and circumferentially symmetric to the paper's level (eq. 57;
+  // Table V 0.030 %). Observed: inner +0.003 %, outer +0.03 %, sigma 0.0015 %; with every
+  // velocity component limited (the smooth ones too) they were +0.86 %, +0.53 % and 0.51 %
+  // (docs/method.md, "Reconstruction and limiting").
+  EXPECT_NEAR(shell.inner, kStopInner, 0.002 * kStopInner);
+  EXPECT_NEAR(shell.outer, kStopOuter, 0.002 * kStopOuter);
+  EXPECT_LT(shell.sigma, 0.03);
   EXPECT_NEAR(shell.energy_change, 0.0, 1e-10 * shell.initial_energy);
 }
 

@@ -20,4 +20,14 @@ double barth_jespersen_factor(const Mesh& mesh, const CellStencil& stencil,
                               const std::vector<double>& field, double grad_x, double grad_y,
                               int c, double insignificant);
 
+// Whether the field whose unlimited gradients are (grad_x, grad_y) is smooth at cell c: the
+// cell's gradient differs from each coupled neighbour's by at most half the larger of the two
+// (images beyond the sides are not asked). A linear or gently curved field passes, and so does
+// a ridge (a field that peaks across one direction while it varies along another, where
+// Barth-Jespersen would cut it); a true extremum (the gradient vanishing), a jump (a shock, a
+// contact) or noise does not.
+bool gradient_is_smooth(const Mesh& mesh, const CellStencil& stencil,
+                        const std::vector<double>& grad_x, const std::vector<double>& grad_y,
+                        int c);
+
 }  // namespace tessera

@@ -52,6 +52,27 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
                                {&q.pressure, &q.pressure_gx, &q.pressure_gy},
                                {&q.velocity_x, &q.velocity_x_gx, &q.velocity_x_gy},
                                {&q.velocity_y, &q.velocity_y_gx, &q.velocity_y_gy}});
+  // Which velocity components are smooth in each material cell, from the unlimited gradients
+  // (a pass of its own: the limiting below overwrites them). Smoothness is judged only in a
+  // cell welded to three neighbours or more and to no slip interface or failed particle:
+  // beside a crack or at a fragment's edge the neighbours that remain fix no gradient to
+  // compare with (a spalled fragment at 2 km/s was flung through the wall without this).
+  smooth_velocity_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    smooth_velocity_[c] = 0;
+    if (coupling.gradient.skipped(c) || particles.is_void[c]) continue;
+    int welded = 0;
+    bool sliding = false;
+    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+      welded += coupling.stencil.neighbour[k] != static_cast<int>(c) ? 1 : 0;
+      sliding = sliding || coupling.face_kind[mesh.cell_faces[k]] == FaceKind::slip_interface;
+    }
+    if (welded < 3 || sliding) continue;
+    const int ci = static_cast<int>(c);
+    if (gradient_is_smooth(mesh, coupling.stencil, q.velocity_x_gx, q.velocity_x_gy, ci)) smooth_velocity_[c] |= 1;
+    if (gradient_is_smooth(mesh, coupling.stencil, q.velocity_y_gx, q.velocity_y_gy, ci)) smooth_velocity_[c] |= 2;
+  }
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
     if (coupling.gradient.skipped(c)) continue;  // no gradient to limit (solver/cell_coupling.hpp)
@@ -75,10 +96,18 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
     // has to hold the free surfaces' cells at their volume, and with the sharper velocity
     // reconstruction a stirred void drifted onto a block at rest until the surface cells'
     // volume error reached 5 % (tests/verification/test_void.cpp holds it below 1 %).
-    double psi_u = barth_jespersen_factor(mesh, coupling.stencil, q.velocity_x, q.velocity_x_gx[c],
-                                          q.velocity_x_gy[c], ci, noise_u);
-    double psi_v = barth_jespersen_factor(mesh, coupling.stencil, q.velocity_y, q.velocity_y_gx[c],
-                                          q.velocity_y_gy[c], ci, noise_u);
+    // In a material a smooth component is not limited. Barth-Jespersen cuts every extremum to
+    // first order, smooth or not, and a Cartesian component has smooth extrema wherever the
+    // flow turns across an axis: in a converging shell u at 0 and 180 degrees, v at 90 and 270,
+    // which left a four-fold mode in the shell (sigma of eq. 57 0.13 %, 0.0006 % without it;
+    // docs/method.md, "Reconstruction and limiting").
+    const std::uint8_t smooth = smooth_velocity_[c];
+    double psi_u = (smooth & 1) ? 1.0
+                                : barth_jespersen_factor(mesh, coupling.stencil, q.velocity_x, q.velocity_x_gx[c],
+                                                         q.velocity_x_gy[c], ci, noise_u);
+    double psi_v = (smooth & 2) ? 1.0
+                                : barth_jespersen_factor(mesh, coupling.stencil, q.velocity_y, q.velocity_y_gx[c],
+                                                         q.velocity_y_gy[c], ci, noise_u);
     if (particles.is_void[c]) psi_u = psi_v = std::min(psi_u, psi_v);
     q.density_gx[c] *= psi_rho;
     q.density_gy[c] *= psi_rho;
