@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <span>
 
 #include <fmt/format.h>
@@ -53,22 +54,29 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
                                {&q.velocity_x, &q.velocity_x_gx, &q.velocity_x_gy},
                                {&q.velocity_y, &q.velocity_y_gx, &q.velocity_y_gy}});
   // Which velocity components are smooth in each material cell, from the unlimited gradients
-  // (a pass of its own: the limiting below overwrites them). Smoothness is judged only in a
-  // cell welded to three neighbours or more and to no slip interface or failed particle:
-  // beside a crack or at a fragment's edge the neighbours that remain fix no gradient to
-  // compare with (a spalled fragment at 2 km/s was flung through the wall without this).
+  // (a pass of its own: the limiting below overwrites them). Smoothness is judged only within
+  // one material, in a cell welded to three neighbours or more, all of its own material, and
+  // to no slip interface or failed particle: beside a crack or at a fragment's edge the
+  // neighbours that remain fix no gradient to compare with (a spalled fragment at 2 km/s was
+  // flung through the wall without this), and at a material interface the velocity's gradient
+  // changes with the stiffness while two lattices meet.
   smooth_velocity_.resize(n);
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < n; ++c) {
     smooth_velocity_[c] = 0;
     if (coupling.gradient.skipped(c) || particles.is_void[c]) continue;
     int welded = 0;
-    bool sliding = false;
+    bool other_material = false;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
-      welded += coupling.stencil.neighbour[k] != static_cast<int>(c) ? 1 : 0;
-      sliding = sliding || coupling.face_kind[mesh.cell_faces[k]] == FaceKind::slip_interface;
+      const int neighbour = coupling.stencil.neighbour[k];
+      if (neighbour == static_cast<int>(c)) {  // not coupled: a free surface or a slip interface
+        other_material = other_material || coupling.face_kind[mesh.cell_faces[k]] == FaceKind::slip_interface;
+        continue;
+      }
+      ++welded;
+      other_material = other_material || particles.material[mesh.particle_of(neighbour)] != particles.material[c];
     }
-    if (welded < 3 || sliding) continue;
+    if (welded < 3 || other_material) continue;
     const int ci = static_cast<int>(c);
     if (gradient_is_smooth(mesh, coupling.stencil, q.velocity_x_gx, q.velocity_x_gy, ci)) smooth_velocity_[c] |= 1;
     if (gradient_is_smooth(mesh, coupling.stencil, q.velocity_y_gx, q.velocity_y_gy, ci)) smooth_velocity_[c] |= 2;
