@@ -1,7 +1,6 @@
 #include "tessera/numerics/barth_jespersen.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace tessera {
 
@@ -30,13 +29,15 @@ double barth_jespersen_factor(const Mesh& mesh, const CellStencil& stencil,
 bool gradient_is_smooth(const Mesh& mesh, const CellStencil& stencil,
                         const std::vector<double>& grad_x, const std::vector<double>& grad_y,
                         int c) {
+  // |g_p - g_c| <= max(|g_c|, |g_p|) / 2, compared squared.
   const double gx = grad_x[c], gy = grad_y[c];
-  const double own = std::hypot(gx, gy);
+  const double own = gx * gx + gy * gy;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int p = stencil.neighbour[k];
     if (p == c || static_cast<std::size_t>(p) >= mesh.n_cells) continue;  // not coupled, or an image
     const double nx = grad_x[p], ny = grad_y[p];
-    if (std::hypot(nx - gx, ny - gy) > 0.5 * std::max(own, std::hypot(nx, ny))) return false;
+    const double dx = nx - gx, dy = ny - gy;
+    if (4.0 * (dx * dx + dy * dy) > std::max(own, nx * nx + ny * ny)) return false;
   }
   return true;
 }
