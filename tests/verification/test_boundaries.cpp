@@ -87,13 +87,14 @@ TEST(Outflow, SodsShockLeavesWithoutReflection) {
               sim.boundary_flow().mass[static_cast<int>(Side::x_max)]);
   ASSERT_GT(n, 20);
   EXPECT_GT(initial_count - p.size(), 100u);  // the shocked gas has been leaving
-  // The shock's exit sends back a rarefaction of 1.14 % of its pressure jump (0.71 % of u*,
-  // 1.09 % of the density jump), 1.20 % at half the spacing: a property of the boundary, not
-  // of the resolution, above the aim of 1 % (docs/method.md, "Boundaries", says what was
-  // tried). The same tube 2 m long, where nothing reaches a side, stays within 0.03 %.
-  EXPECT_LT(worst_p, 0.015 * jump_p);
+  // The shock's exit sends back a rarefaction of 0.905 % of its pressure jump (0.558 % of u*,
+  // 0.869 % of the density jump); at half and twice the spacing 0.045 % and 0.75 % (the aim is
+  // 1 %). It depends on the step more than on the resolution: 0.54 % at CFL 0.3, 1.7 % at 0.5
+  // (docs/method.md, "Boundaries"). The same tube 2 m long, where nothing reaches a side,
+  // stays within 0.03 %.
+  EXPECT_LT(worst_p, 0.01 * jump_p);
   EXPECT_LT(worst_u, 0.01 * jump_u);
-  EXPECT_LT(worst_rho, 0.015 * jump_rho);
+  EXPECT_LT(worst_rho, 0.01 * jump_rho);
   expect_balanced(initial, balance(sim), initial.mass * u_star);
 }
 

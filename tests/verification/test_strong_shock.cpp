@@ -121,20 +121,20 @@ TEST_P(StrongShock, StaysPlanarOnTheLattice) {
               rho_shocked, 100.0 * scatter, 100.0 * l1_fraction);
   ASSERT_GT(n, 1000.0);
   EXPECT_NEAR(mean, rho_shocked, 0.01 * rho_shocked);
-  // The aim is a scatter below 1 %. The square lattice reaches 0.18 %, the hexagonal one
-  // between periodic sides 0.25 %; between walls the hexagonal lattice reaches 1.14 %, above the
+  // The aim is a scatter below 1 %. The square lattice reaches 0.074 %, the hexagonal one
+  // between periodic sides 0.25 %; between walls the hexagonal lattice reaches 1.12 %, above the
   // aim: its wall rows (below) disturb the slab, the more so as the wall cells follow the
   // walls' kinematics (docs/method.md, "Particle motion"; 0.59 % without that).
   const bool hexagonal_walls = !square && !channel.periodic;
   EXPECT_LT(scatter, hexagonal_walls ? 0.0125 : 0.01);
   EXPECT_LT(l1_fraction, 0.02);
   EXPECT_LT(fastest_v_slab, (hexagonal_walls ? 2e-3 : 1e-3) * u_star);
-  // Anywhere: on the square lattice the flow is 1-D up to round-off (observed 6e-7 u*), and so
+  // Anywhere: on the square lattice the flow is 1-D up to round-off (observed 5e-11 u*), and so
   // on the hexagonal lattice between periodic sides (2e-14 u*): the scheme keeps the shock
   // planar on either lattice, and what remains is the walls'. Between walls the hexagonal lattice
   // cannot continue through a wall (a row and its mirror image are not staggered), so the wall
   // rows' cells differ from the others and the front sets them moving across the channel as it
-  // passes, at first order too: 2.3 % of u* observed at the front in the two rows next to each
+  // passes, at first order too: 2.5 % of u* observed at the front in the two rows next to each
   // wall, 0.3 % in the other rows.
   EXPECT_LT(fastest_v, (hexagonal_walls ? 3e-2 : 1e-3) * u_star);
 }
