@@ -37,15 +37,24 @@ struct RandomMesh {
   }
 };
 
+// The stencil and least-squares factorisation of a random mesh with every face coupled.
+struct CoupledGradient {
+  CellStencil stencil;
+  LeastSquaresGradient gradient;
+  explicit CoupledGradient(const RandomMesh& r) {
+    stencil.build(r.mesh, r.points, r.all_coupled);
+    gradient.prepare(r.mesh, r.points, stencil);
+  }
+};
+
 double linear(double x, double y) { return 3.0 - 2.0 * x + 0.5 * y; }
 double smooth_bump(double x, double y) { return std::exp(-4.0 * ((x - 1) * (x - 1) + y * y)); }
 
 TEST(LeastSquaresGradient, ExactForLinearFieldsOnARandomMesh) {
   RandomMesh r(17);
-  LeastSquaresGradient gradient;
-  CellStencil stencil;
-  stencil.build(r.mesh, r.points, r.all_coupled);
-  gradient.prepare(r.mesh, r.points, stencil);
+  const CoupledGradient coupled(r);
+  const CellStencil& stencil = coupled.stencil;
+  const LeastSquaresGradient& gradient = coupled.gradient;
   std::vector<double> gx, gy;
   gradient.gradient(r.mesh, stencil, r.sample(linear), gx, gy);
   for (std::size_t c = 0; c < r.mesh.n_cells; ++c) {
@@ -149,10 +158,9 @@ TEST(LeastSquaresGradient, NeighboursNearlyOnOneLineGiveTheGradientAlongItAndNon
 
 TEST(BarthJespersen, LeavesLinearFieldsAloneInTheInterior) {
   RandomMesh r(3);
-  LeastSquaresGradient gradient;
-  CellStencil stencil;
-  stencil.build(r.mesh, r.points, r.all_coupled);
-  gradient.prepare(r.mesh, r.points, stencil);
+  const CoupledGradient coupled(r);
+  const CellStencil& stencil = coupled.stencil;
+  const LeastSquaresGradient& gradient = coupled.gradient;
   const auto field = r.sample(linear);
   std::vector<double> gx, gy;
   gradient.gradient(r.mesh, stencil, field, gx, gy);
@@ -173,10 +181,9 @@ TEST(BarthJespersen, LimitedFaceValuesStayWithinNeighbourBounds) {
   auto field = r.sample(smooth_bump);
   for (std::size_t i = 0; i < field.size(); ++i)
     if (r.points.y[i] > 0.2) field[i] += 1.0;
-  LeastSquaresGradient gradient;
-  CellStencil stencil;
-  stencil.build(r.mesh, r.points, r.all_coupled);
-  gradient.prepare(r.mesh, r.points, stencil);
+  const CoupledGradient coupled(r);
+  const CellStencil& stencil = coupled.stencil;
+  const LeastSquaresGradient& gradient = coupled.gradient;
   std::vector<double> gx, gy;
   gradient.gradient(r.mesh, stencil, field, gx, gy);
   int limited = 0;
@@ -210,10 +217,9 @@ TEST(BarthJespersen, LimitedFaceValuesStayWithinNeighbourBounds) {
 // extremum (the gradient vanishing) and the cells at a step are not smooth.
 TEST(GradientSmoothness, LinearAndRidgeFieldsAreSmoothExtremaAndStepsAreNot) {
   RandomMesh r(29);
-  LeastSquaresGradient gradient;
-  CellStencil stencil;
-  stencil.build(r.mesh, r.points, r.all_coupled);
-  gradient.prepare(r.mesh, r.points, stencil);
+  const CoupledGradient coupled(r);
+  const CellStencil& stencil = coupled.stencil;
+  const LeastSquaresGradient& gradient = coupled.gradient;
   auto smooth_cells = [&](const std::vector<double>& field, auto&& counted) {
     std::vector<double> gx, gy;
     gradient.gradient(r.mesh, stencil, field, gx, gy);
