@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <span>
 
 #include <fmt/format.h>
@@ -105,8 +104,8 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
     // reconstruction a stirred void drifted onto a block at rest until the surface cells'
     // volume error reached 5 % (tests/verification/test_void.cpp holds it below 1 %).
     // In a material a smooth component is not limited. Barth-Jespersen cuts every extremum to
-    // first order, smooth or not, and a Cartesian component has smooth extrema wherever the
-    // flow turns across an axis: in a converging shell u at 0 and 180 degrees, v at 90 and 270,
+    // first order, smooth or not, and a Cartesian component has ridges wherever the flow turns
+    // across an axis: in a converging shell u peaks across the x axis, v across the y axis,
     // which left a four-fold mode in the shell (sigma of eq. 57 0.13 %, 0.0006 % without it;
     // docs/method.md, "Reconstruction and limiting").
     const std::uint8_t smooth = smooth_velocity_[c];
