@@ -127,7 +127,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points, std::siz
   held.assign(n, 0);
   const auto n_last = static_cast<long>(handle.size());
   moved.resize(n_last);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long p = 0; p < n_last; ++p) {
     const int now = new_index[p];
     moved[p] = now >= 0 && (points.x[now] != last_x[p] || points.y[now] != last_y[p]);
@@ -137,7 +137,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points, std::siz
   long n_held = 0;
   for (int pass = 0;; ++pass) {
     bool upright = true;
-#pragma omp parallel for schedule(static) reduction(&& : upright)
+#pragma omp parallel for schedule(guided) reduction(&& : upright)
     for (long t = 0; t < n_triangles; ++t) {
       const int* c = &last.corner[3 * t];
       const bool ok = !(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2])) ||
@@ -161,7 +161,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points, std::siz
     if (n_held > kMostHeld * static_cast<double>(n)) return false;
   }
   const auto n_points = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n_points; ++i) {
     if (new_handle[i] == VertexHandle()) continue;
     if (!held[i]) new_handle[i]->set_point(Point(points.x[i], points.y[i]));
@@ -197,7 +197,7 @@ bool DelaunayTriangulation::State::restore_delaunay(const PointPositions& points
                                                     const TriangleArrays& last) {
   const auto n_triangles = static_cast<long>(triangles.size());
   flip_edge.assign(3 * n_triangles, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long t = 0; t < n_triangles; ++t) {
     const int* c = &last.corner[3 * t];
     for (int j = 0; j < 3; ++j) {
@@ -266,7 +266,7 @@ void DelaunayTriangulation::State::copy_out(std::size_t n_points, TriangleArrays
   out.neighbour.resize(3 * n_triangles);
   out.centre_x.resize(n_triangles);
   out.centre_y.resize(n_triangles);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long t = 0; t < n_triangles; ++t) {
     const FaceHandle f = triangles[t];
     int first = 0;
@@ -285,7 +285,7 @@ void DelaunayTriangulation::State::copy_out(std::size_t n_points, TriangleArrays
   }
   out.point_triangle.resize(n_points);
   const auto n = static_cast<long>(n_points);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) out.point_triangle[i] = handle[i]->face()->info();
 }
 

@@ -29,7 +29,7 @@ double cell_size(const Mesh& mesh, std::size_t c) {
 bool update_mesh_geometry(const PointPositions& points, Mesh& mesh,
                           std::span<const std::uint8_t> may_tangle) {
   const auto n_vertices = static_cast<long>(mesh.n_vertices());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long v = 0; v < n_vertices; ++v) {
     const VertexConstraint constraint = mesh.vertex_constraint[v];
     if (constraint == VertexConstraint::corner) continue;  // a corner vertex stays put
@@ -59,7 +59,7 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
   mesh.face_mid_x.resize(n_faces);
   mesh.face_mid_y.resize(n_faces);
   bool valid = true;
-#pragma omp parallel for schedule(static) reduction(&& : valid)
+#pragma omp parallel for schedule(guided) reduction(&& : valid)
   for (long f = 0; f < n_faces; ++f) {
     const int a = mesh.face_vertex_a[f], b = mesh.face_vertex_b[f];
     const double dx = mesh.vertex_x[b] - mesh.vertex_x[a];
@@ -80,7 +80,7 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
   }
   const auto n_cells = static_cast<long>(mesh.n_cells);
   mesh.cell_area.resize(n_cells);
-#pragma omp parallel for schedule(static) reduction(&& : valid)
+#pragma omp parallel for schedule(guided) reduction(&& : valid)
   for (long c = 0; c < n_cells; ++c) {
     // Shoelace formula over the counter-clockwise polygon, about the cell's own point.
     const double xc = points.x[c], yc = points.y[c];

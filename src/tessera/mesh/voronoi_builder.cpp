@@ -270,7 +270,7 @@ bool Builder::triangulate(double band) {
   const auto n_triangles = static_cast<long>(tri_.size());
   const int n_cells = static_cast<int>(mesh_->n_cells);
   bool closed = true;
-#pragma omp parallel for schedule(static) reduction(&& : closed)
+#pragma omp parallel for schedule(guided) reduction(&& : closed)
   for (long t = 0; t < n_triangles; ++t) {
     const int* c = &tri_.corner[3 * t];
     // The smallest index comes first: a frame point, if the triangle has one.
@@ -288,7 +288,7 @@ void Builder::merge_degenerate_vertices() {
   const auto n_cells = static_cast<int>(mesh_->n_cells);
   degenerate_edge_.assign(3 * n_triangles, 0);
   bool any = false;
-#pragma omp parallel for schedule(static) reduction(|| : any)
+#pragma omp parallel for schedule(guided) reduction(|| : any)
   for (long t = 0; t < n_triangles; ++t) {
     for (int i = 0; i < 3; ++i) {
       const int g = tri_.neighbour[3 * t + i];
@@ -315,7 +315,7 @@ void Builder::merge_degenerate_vertices() {
     const int c = tri_.corner[3 * t];
     return c >= 0 && c < n_cells ? c : n_cells;
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long t = 0; t < n_triangles; ++t) owner_[t] = lowest_real(t);
   if (!any) return;
   merged_.reset(static_cast<int>(n_triangles));
@@ -404,7 +404,7 @@ void Builder::number_vertices_and_faces() {
   const auto n = static_cast<long>(mesh_->n_cells);
   ring_offset_.resize(n + 1);
   ring_offset_[0] = 0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) ring_offset_[i + 1] = ring_length(static_cast<int>(i));
   for (long i = 0; i < n; ++i) ring_offset_[i + 1] += ring_offset_[i];
   ring_triangle_.resize(ring_offset_[n]);
@@ -413,7 +413,7 @@ void Builder::number_vertices_and_faces() {
   faces_made_.resize(n);
   vertices_made_.resize(n);
   cell_face_count_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) write_ring(static_cast<int>(i));
   // Prefix sums: the first face and vertex each particle numbers; the cells' face offsets.
   mesh_->cell_face_offset.resize(n + 1);
@@ -430,7 +430,7 @@ void Builder::number_vertices_and_faces() {
   mesh_->cell_face_offset[n] = cell_face_total;
   vertex_triangle_.resize(vertex_total);
   vertex_of_root_.resize(tri_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     int id = vertices_made_[i];
     for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s) {
@@ -445,7 +445,7 @@ void Builder::number_vertices_and_faces() {
   mesh_->face_vertex_a.resize(face_total);
   mesh_->face_vertex_b.resize(face_total);
   face_of_edge_.resize(3 * tri_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     int face = faces_made_[i];
     for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s) {
@@ -464,7 +464,7 @@ void Builder::number_vertices_and_faces() {
   }
   // Every cell's faces, its own and its lower neighbours'.
   mesh_->cell_faces.resize(cell_face_total);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     int k = mesh_->cell_face_offset[i];
     for (int s = ring_offset_[i]; s < ring_offset_[i + 1]; ++s)
@@ -484,7 +484,7 @@ void Builder::fill_vertices() {
   mesh_->vertex_weight.resize(3 * n_vertices);
   const double snap = kWallSnapFraction * spacing_;
   const Domain& d = *domain_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long v = 0; v < n_vertices; ++v) {
     const int t = vertex_triangle_[v];
     double x = tri_.centre_x[t], y = tri_.centre_y[t];

@@ -9,7 +9,7 @@ void CellStencil::build(const Mesh& mesh, const PointPositions& points,
   neighbour.resize(entries);
   to_face_x.resize(entries);
   to_face_y.resize(entries);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];

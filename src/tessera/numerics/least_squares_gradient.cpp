@@ -51,7 +51,7 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
   weight_x_.resize(entries);
   weight_y_.resize(entries);
   skip_.assign(skip.begin(), skip.end());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     if (skipped(c)) continue;
     const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
@@ -91,7 +91,7 @@ void LeastSquaresGradient::gradients(const Mesh& mesh, const CellStencil& stenci
   const int* neighbour = stencil.neighbour.data();
   const double* wx = weight_x_.data();
   const double* wy = weight_y_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     if (skipped(c)) {
       for (const FieldGradient& f : fields) (*f.grad_x)[c] = (*f.grad_y)[c] = 0.0;

@@ -8,7 +8,7 @@ void CellCoupling::prepare(const Mesh& mesh, const PointPositions& points,
   const auto n_faces = static_cast<long>(mesh.n_faces());
   face_kind.resize(n_faces);
   face_coupled.resize(n_faces);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long f = 0; f < n_faces; ++f) {
     const int l = mesh.face_left[f];
     const int r = mesh.particle_of(mesh.face_right[f]);

@@ -100,7 +100,7 @@ void DeviatoricOperator::predict_stress(double dt, const Coordinates& coordinate
   predicted_yy_.resize(n);
   predicted_xy_.resize(n);
   const VelocityGradient& g = hydro_gradient_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     if (!has_strength(materials, particles, i)) {
       shear_modulus_[i] = predicted_xx_[i] = predicted_yy_[i] = predicted_xy_[i] = 0.0;
@@ -148,7 +148,7 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
   face_traction_x_.resize(n_faces);
   face_traction_y_.resize(n_faces);
   face_power_.resize(n_faces);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long f = 0; f < n_faces; ++f) {
     const FaceKind kind = coupling.face_kind[f];
     if (kind == FaceKind::free_surface || face_parted[f]) {
@@ -206,7 +206,7 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
   const auto n = static_cast<long>(mesh.n_cells);
   const std::span<const double> area = coordinates.face_area(mesh);
   const bool sources = coordinates.has_momentum_sources();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     double force_x = 0.0, force_y = 0.0, power = 0.0;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
@@ -237,7 +237,7 @@ void DeviatoricOperator::final_stress(double dt, const Coordinates& coordinates,
   plastic_work_per_particle_.resize(n);
   const VelocityGradient& a = hydro_gradient_;
   const VelocityGradient& b = final_gradient_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     plastic_work_per_particle_[i] = 0.0;
     if (!has_strength(materials, particles, i)) continue;

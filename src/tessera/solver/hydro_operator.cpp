@@ -60,7 +60,7 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
   // flung through the wall without this), and at a material interface the velocity's gradient
   // changes with the stiffness while two lattices meet.
   smooth_velocity_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     smooth_velocity_[c] = 0;
     if (coupling.gradient.skipped(c) || particles.is_void[c]) continue;
@@ -80,7 +80,7 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
     if (gradient_is_smooth(mesh, coupling.stencil, q.velocity_x_gx, q.velocity_x_gy, ci)) smooth_velocity_[c] |= 1;
     if (gradient_is_smooth(mesh, coupling.stencil, q.velocity_y_gx, q.velocity_y_gy, ci)) smooth_velocity_[c] |= 2;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     if (coupling.gradient.skipped(c)) continue;  // no gradient to limit (solver/cell_coupling.hpp)
     const int ci = static_cast<int>(c);
@@ -138,7 +138,7 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
                              void_control_);
   // The kinematic void has no hydrodynamics: faces between void cells carry nothing.
   const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long f = 0; f < n_faces; ++f) {
     const FaceKind kind = coupling.face_kind[f];
     const bool boundary = kind == FaceKind::wall || kind == FaceKind::outflow;
@@ -171,7 +171,7 @@ void HydroOperator::update_cells(double dt, const Mesh& mesh, const Coordinates&
   const bool sources = coordinates.has_momentum_sources();
   const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
   long bad_cell = -1;
-#pragma omp parallel for schedule(static) reduction(max : bad_cell)
+#pragma omp parallel for schedule(guided) reduction(max : bad_cell)
   for (long c = 0; c < n; ++c) {
     if (!void_has_hydro && particles.is_void[c]) continue;
     double volume_rate = 0.0, force_x = 0.0, force_y = 0.0, power = 0.0;

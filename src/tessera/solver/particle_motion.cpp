@@ -10,7 +10,7 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
   const auto n = static_cast<long>(mesh.n_cells);
   velocity_x.resize(n);
   velocity_y.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     const int ci = static_cast<int>(c);
     const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];

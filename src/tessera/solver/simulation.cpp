@@ -109,7 +109,7 @@ void Simulation::build_mesh() {
 void Simulation::update_signal_speed() {
   const auto n = static_cast<long>(particles_.size());
   signal_speed_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     const Material& material = materials_[particles_.material[i]];
     const double c = particles_.sound_speed[i];
@@ -285,7 +285,7 @@ double Simulation::step(double max_dt) {
 void Simulation::move_particles(double dt) {
   const auto n = static_cast<long>(particles_.size());
   const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     if (kinematic_void && particles_.is_void[i]) {
       double dx = 0.5 * dt * (old_u_[i] + particles_.u[i]);
@@ -325,7 +325,7 @@ void Simulation::move_particles(double dt) {
 void Simulation::check_state() const {
   const auto n = static_cast<long>(particles_.size());
   long first_bad = n;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
+#pragma omp parallel for schedule(guided) reduction(min : first_bad)
   for (long i = 0; i < n; ++i) {
     const bool finite = std::isfinite(particles_.u[i]) && std::isfinite(particles_.v[i]) &&
                         std::isfinite(particles_.internal_energy[i]) &&

@@ -7,7 +7,7 @@ namespace tessera {
 
 void update_equation_of_state(Particles& particles, const MaterialTable& materials) {
   const auto n = static_cast<long>(particles.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     const EquationOfState& eos = *materials[particles.material[i]].eos;
     const double rho = particles.density[i];
@@ -20,7 +20,7 @@ void update_equation_of_state(Particles& particles, const MaterialTable& materia
 
 void apply_tensile_failure(Particles& particles, const MaterialTable& materials) {
   const auto n = static_cast<long>(particles.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
     const Material& material = materials[particles.material[i]];
     if (particles.failed[i] || particles.is_void[i] || !material.failure) continue;

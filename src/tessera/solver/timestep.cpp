@@ -64,7 +64,7 @@ StableStep cfl_timestep(const Mesh& mesh, const Coordinates& coordinates,
 #pragma omp parallel
   {
     Smallest my_material, my_void;
-#pragma omp for schedule(static) nowait
+#pragma omp for schedule(guided) nowait
     for (long c = 0; c < n; ++c) {
       const double t = cell_crossing_time(mesh, coordinates, particles, signal_speed, c, void_has_step);
       if (!void_has_step && particles.is_void[c])

@@ -21,7 +21,7 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
   new_v_.resize(n);
   void_face_length_.resize(n);
   // Per material cell, the length of its faces with void (its free surface).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     double length = 0.0;
     if (!particles.is_void[c])
@@ -32,7 +32,7 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       }
     void_face_length_[c] = length;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     new_u_[c] = particles.u[c];
     new_v_[c] = particles.v[c];
@@ -85,7 +85,7 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       new_v_[c] = void_v / void_weight;
     }
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     particles.u[c] = new_u_[c];
     particles.v[c] = new_v_[c];

@@ -173,7 +173,7 @@ bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
                                  const Particles& particles) const {
   const auto n = static_cast<long>(mesh.n_cells);
   bool due = false;
-#pragma omp parallel for schedule(static) reduction(|| : due)
+#pragma omp parallel for schedule(guided) reduction(|| : due)
   for (long c = 0; c < n; ++c)
     if (particles.is_void[c] &&
         crushed(mesh, points, kForcedRemovalShare * control.remove_fraction,
@@ -189,7 +189,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
   const auto n = static_cast<long>(mesh.n_cells);
   remove_.assign(n, 0);
   split_toward_vertex_.assign(n, -1);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(guided)
   for (long c = 0; c < n; ++c) {
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
