@@ -176,6 +176,23 @@ Problem lv_impact_problem(int nx) {
   return load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
 }
 
+// Each phase's share of the step (solver/step_timings.hpp) as counters, in milliseconds per step,
+// and the meshes built, of them afresh.
+void phase_counters(benchmark::State& state, const StepTimings& phases, long steps) {
+  const double per_step = 1e3 / static_cast<double>(steps);
+  state.counters["ms_timestep"] = per_step * phases.timestep;
+  state.counters["ms_coupling"] = per_step * phases.coupling;
+  state.counters["ms_hydro"] = per_step * phases.hydro;
+  state.counters["ms_deviatoric"] = per_step * phases.deviatoric;
+  state.counters["ms_eos"] = per_step * phases.thermodynamics;
+  state.counters["ms_motion"] = per_step * phases.motion;
+  state.counters["ms_boundaries"] = per_step * phases.boundaries;
+  state.counters["ms_mesh_motion"] = per_step * phases.mesh_motion;
+  state.counters["ms_mesh_rebuild"] = per_step * phases.mesh_rebuild;
+  state.counters["mesh_builds"] = static_cast<double>(phases.mesh_builds);
+  state.counters["fresh_builds"] = static_cast<double>(phases.fresh_triangulations);
+}
+
 void BM_LowVelocityImpactPhases(benchmark::State& state) {
   const Problem problem = lv_impact_problem(static_cast<int>(state.range(0)));
   constexpr int kSteps = 60;
@@ -190,17 +207,7 @@ void BM_LowVelocityImpactPhases(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(problem.particles.size());
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
-  // Of the (last) run, milliseconds per step.
-  const double last = 1e3 / kSteps;
-  state.counters["ms_timestep"] = last * phases.timestep;
-  state.counters["ms_coupling"] = last * phases.coupling;
-  state.counters["ms_hydro"] = last * phases.hydro;
-  state.counters["ms_deviatoric"] = last * phases.deviatoric;
-  state.counters["ms_eos"] = last * phases.thermodynamics;
-  state.counters["ms_motion"] = last * phases.motion;
-  state.counters["ms_boundaries"] = last * phases.boundaries;
-  state.counters["ms_mesh_motion"] = last * phases.mesh_motion;
-  state.counters["ms_mesh_rebuild"] = last * phases.mesh_rebuild;
+  phase_counters(state, phases, kSteps);  // of the (last) run
 }
 BENCHMARK(BM_LowVelocityImpactPhases)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
 
@@ -214,15 +221,23 @@ long run_to_end(Simulation& sim, double end_time) {
   return particle_steps;
 }
 
-// Runs the problem to its end time, its rate (particle-steps per second) as counter `rate`.
+// Runs the problem to its end time: its rate (particle-steps per second) as counter `rate`, the
+// steps, the mesh rebuilds and each phase's milliseconds per step (of the last run).
 void run_whole(benchmark::State& state, const Problem& problem, const char* rate) {
-  long particle_steps = 0;
+  long particle_steps = 0, steps = 0, rebuilds = 0;
+  StepTimings phases;
   for (auto _ : state) {
     Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
     particle_steps += run_to_end(sim, problem.run.end_time);
+    steps = sim.step_count();
+    rebuilds = sim.rebuild_count();
+    phases = sim.timings();
   }
   state.counters["particles"] = static_cast<double>(problem.particles.size());
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["rebuilds"] = static_cast<double>(rebuilds);
   state.counters[rate] = benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
+  phase_counters(state, phases, steps);
 }
 
 // The Sod problem of the comparison with RICH (bench/sod_square.toml: second order, the mesh

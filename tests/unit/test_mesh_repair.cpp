@@ -1,7 +1,8 @@
 // Mesh rebuilds that repair the last Delaunay triangulation (mesh/delaunay_triangulation.hpp,
 // docs/method.md "Mesh rebuilds"): the mesh they give must be the fresh build's, bit for bit,
 // cell by cell, whatever the motion (smooth, turning triangles over, ghosts coming and going,
-// co-circular lattices, periodic seams), and a new set of particles is built afresh.
+// co-circular lattices, periodic seams, particles added and removed), and a new set of particles
+// is built afresh.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,10 +140,26 @@ TEST(MeshRepair, PeriodicSeamGivesTheFreshMesh) {
                true);
 }
 
-TEST(MeshRepair, NewParticlesAreBuiltAfresh) {
+TEST(MeshRepair, ParticlesAddedAndRemovedGiveTheFreshMesh) {
+  // As the void population changes (solver/void_population.hpp): a new void particle appended,
+  // and particles removed from the middle of the arrays, so every later index (and the keys of
+  // its ghosts) shifts down while the ids stay.
   check_repair(jittered_lattice(kBox, 30, 20, 0.2, 1), kBox,
                [](Particles& p, int round) {
-                 p.add(0.31 + 0.1 * round, 0.4001, 0, 0, 1, 1, 1, 0, true);  // a new (void) particle
+                 p.add(0.31 + 0.1 * round, 0.4001, 0, 0, 1, 1, 1, 0, true);
+                 for (const std::size_t gone : {std::size_t{17} + 40 * round, std::size_t{5}}) {
+                   for (std::size_t i = gone; i + 1 < p.size(); ++i) p.move_particle(i + 1, i);
+                   p.resize(p.size() - 1);
+                 }
+                 swirl(p, round);
+               },
+               true, 4);
+}
+
+TEST(MeshRepair, ANewSetOfParticlesIsBuiltAfresh) {
+  check_repair(jittered_lattice(kBox, 30, 20, 0.2, 1), kBox,
+               [](Particles& p, int) {
+                 for (std::size_t i = 0; i < p.size(); ++i) p.id[i] += static_cast<long>(p.size());
                },
                false);
 }

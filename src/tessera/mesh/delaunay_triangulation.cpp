@@ -31,10 +31,13 @@ constexpr int kFramePoints = 4;
 constexpr int kHoldPasses = 8;
 constexpr double kMostHeld = 0.05;
 
-// The frame: a square centred on the box, ten times its size plus the ghosts' margin, as
-// x_min, x_max, y_min, y_max.
+// The frame: a square centred on the box, twelve times its size (beyond any ghost margin up to
+// the box's size, so that the frame, and with it the triangulation, stays the same when the
+// margin changes a little with the particle count), grown further by a wider margin; as x_min,
+// x_max, y_min, y_max.
 void frame_around(const Domain& box, double margin, double out[4]) {
-  const double half = 10.0 * std::max(box.width(), box.height()) + 2.0 * margin;
+  const double size = std::max(box.width(), box.height());
+  const double half = 10.0 * size + 2.0 * std::max(margin, size);
   const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
   out[0] = cx - half;
   out[1] = cx + half;
@@ -68,8 +71,8 @@ struct DelaunayTriangulation::State {
   std::vector<std::pair<FaceHandle, int>> to_test;
 
   void build_fresh(const PointPositions& points, const double frame_box[4]);
-  bool repair(const PointPositions& points, std::size_t n_real, std::span<const long> ghost_keys,
-              const TriangleArrays& last);
+  bool repair(const PointPositions& points, std::span<const long> new_real_ids,
+              std::span<const long> new_ghost_keys, const TriangleArrays& last);
   bool restore_delaunay(const PointPositions& points, const TriangleArrays& last);
   Point position(const PointPositions& points, int last_index) const;
   void copy_out(std::size_t n_points, TriangleArrays& out);
@@ -91,35 +94,43 @@ void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
     if (v->info() >= 0) handle[v->info()] = v;
 }
 
-// Moves the last triangulation's points to their new places, removes the ghosts that left and
-// inserts the ones that came, and flips edges back to Delaunay. False (the triangulation is
+// Moves the last triangulation's points to their new places, removes the particles and ghosts
+// that left and inserts the ones that came, and flips edges back to Delaunay. False (the triangulation is
 // then no longer usable) when a triangle turned over or a flip would be ill-posed.
-bool DelaunayTriangulation::State::repair(const PointPositions& points, std::size_t n_real,
+bool DelaunayTriangulation::State::repair(const PointPositions& points,
+                                          std::span<const long> new_real_ids,
                                           std::span<const long> new_ghost_keys,
                                           const TriangleArrays& last) {
   const std::size_t n = points.x.size();
-  // Match the ghosts by their keys, both lists ascending.
+  const std::size_t n_real_last = real_ids.size();
+  // Match the last triangulation's points with the new ones: the particles by their ids, then
+  // the ghosts by their keys, each list ascending. A last point matched by none is leaving
+  // (removed from CGAL's triangulation after the flips), a new point matched by none is
+  // arriving (inserted after them).
   new_handle.assign(n, VertexHandle());
   new_index.resize(handle.size());
-  for (std::size_t i = 0; i < n_real; ++i) {
-    new_handle[i] = handle[i];
-    new_index[i] = static_cast<int>(i);
-  }
   leaving.clear();
   arriving.clear();
-  std::size_t a = 0, b = 0;
-  const std::size_t n_old = ghost_keys.size(), n_new = new_ghost_keys.size();
-  while (a < n_old || b < n_new) {
-    if (b == n_new || (a < n_old && ghost_keys[a] < new_ghost_keys[b])) {
-      new_index[n_real + a] = -1;
-      leaving.push_back(handle[n_real + a++]);
-    } else if (a == n_old || new_ghost_keys[b] < ghost_keys[a]) {
-      arriving.push_back(static_cast<int>(n_real + b++));
-    } else {
-      new_index[n_real + a] = static_cast<int>(n_real + b);
-      new_handle[n_real + b++] = handle[n_real + a++];
+  const auto match = [&](std::span<const long> last_keys, std::size_t last_first,
+                         std::span<const long> new_keys, std::size_t new_first) {
+    std::size_t a = 0, b = 0;
+    while (a < last_keys.size() || b < new_keys.size()) {
+      if (b == new_keys.size() || (a < last_keys.size() && last_keys[a] < new_keys[b])) {
+        new_index[last_first + a] = -1;
+        leaving.push_back(handle[last_first + a++]);
+      } else if (a == last_keys.size() || new_keys[b] < last_keys[a]) {
+        arriving.push_back(static_cast<int>(new_first + b++));
+      } else {
+        new_index[last_first + a] = static_cast<int>(new_first + b);
+        new_handle[new_first + b++] = handle[last_first + a++];
+      }
     }
-  }
+  };
+  match(real_ids, 0, new_real_ids, 0);
+  match(ghost_keys, n_real_last, new_ghost_keys, new_real_ids.size());
+  // Each point that comes or goes costs CGAL about what a held point does (below).
+  if (static_cast<double>(leaving.size() + arriving.size()) > kMostHeld * static_cast<double>(n))
+    return false;
   // Every triangle must still turn counter-clockwise. Where one would turn over, its corners
   // are held where they were (and moved one by one at the end, as CGAL removes and inserts a
   // point), until none would; the leaving ghosts stay where they were. The tests read the last
@@ -303,20 +314,20 @@ TriangulationKind DelaunayTriangulation::triangulate(const PointPositions& point
   double frame[4];
   frame_around(box, margin, frame);
   const bool same_frame = std::equal(frame, frame + 4, s.frame);
-  const bool same_particles =
-      s.valid && real_ids.size() == s.real_ids.size() &&
-      std::equal(real_ids.begin(), real_ids.end(), s.real_ids.begin());
-  const bool ascending = std::is_sorted(ghost_keys.begin(), ghost_keys.end()) &&
-                         std::adjacent_find(ghost_keys.begin(), ghost_keys.end()) == ghost_keys.end();
+  const auto strictly_ascending = [](std::span<const long> keys) {
+    return std::is_sorted(keys.begin(), keys.end()) &&
+           std::adjacent_find(keys.begin(), keys.end()) == keys.end();
+  };
+  const bool ascending = strictly_ascending(real_ids) && strictly_ascending(ghost_keys);
   TriangulationKind kind = TriangulationKind::repaired;
+  const bool repairable = s.valid && same_frame && ascending;
   s.valid = false;  // until this call has finished
-  if (!(same_frame && same_particles && ascending &&
-        s.repair(points, real_ids.size(), ghost_keys, out))) {
+  if (!(repairable && s.repair(points, real_ids, ghost_keys, out))) {
     kind = TriangulationKind::fresh;
     s.build_fresh(points, frame);
     std::copy(frame, frame + 4, s.frame);
-    s.real_ids.assign(real_ids.begin(), real_ids.end());
   }
+  s.real_ids.assign(real_ids.begin(), real_ids.end());
   s.ghost_keys.assign(ascending ? ghost_keys.begin() : ghost_keys.end(), ghost_keys.end());
   s.copy_out(points.x.size(), out);
   s.last_x = points.x;

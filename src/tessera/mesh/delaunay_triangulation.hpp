@@ -1,7 +1,7 @@
 #pragma once
 // The Delaunay triangulation of the particles and their ghosts (paper section 3.1), kept from
-// one mesh rebuild to the next: when the same points have only moved, it is repaired by edge
-// flips with exact predicates instead of being built again (docs/method.md, "Mesh rebuilds").
+// one mesh rebuild to the next: when the points have moved and only a few came or went, it is
+// repaired by edge flips with exact predicates instead of being built again (docs/method.md, "Mesh rebuilds").
 // Either way the result is the one Delaunay triangulation of the points, ties between
 // co-circular points broken by CGAL's symbolic perturbation, so it does not depend on how it
 // was reached. The only translation unit that sees CGAL.
@@ -37,11 +37,12 @@ class DelaunayTriangulation {
   DelaunayTriangulation& operator=(DelaunayTriangulation&&) noexcept;
 
   // Triangulates points 0..n-1: the first `real_ids.size()` are particles (named by their
-  // ids), the rest ghosts named by `ghost_keys` (ascending). The frame is a square around
-  // `box` grown by `margin`, which every point lies inside. The last triangulation is repaired
-  // when it had the same particles, the same frame and ascending ghost keys, and when moving
-  // its points leaves every triangle counter-clockwise (ghosts that came or went are removed or
-  // inserted); else it is built afresh. Throws PhysicsError when two points coincide.
+  // ids, ascending), the rest ghosts named by `ghost_keys` (ascending). The frame is a square
+  // around `box` grown by `margin`, which every point lies inside. The last triangulation is
+  // repaired when it had the same frame, when few points (5 %) came or went (particles and
+  // ghosts alike, matched by id and key: removed from it or inserted) and when moving its points
+  // leaves every triangle counter-clockwise; else it is built afresh. Throws PhysicsError when
+  // two points coincide.
   TriangulationKind triangulate(const PointPositions& points, std::span<const long> real_ids,
                                 std::span<const long> ghost_keys, const Domain& box, double margin,
                                 TriangleArrays& out);

@@ -64,7 +64,9 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
     const int a = mesh.face_vertex_a[f], b = mesh.face_vertex_b[f];
     const double dx = mesh.vertex_x[b] - mesh.vertex_x[a];
     const double dy = mesh.vertex_y[b] - mesh.vertex_y[a];
-    const double length = std::hypot(dx, dy);
+    // sqrt, not std::hypot: hypot guards against overflow (lengths here are far from it) and
+    // costs several times more.
+    const double length = std::sqrt(dx * dx + dy * dy);
     mesh.face_length[f] = length;
     mesh.face_normal_x[f] = length > 0.0 ? dy / length : 0.0;
     mesh.face_normal_y[f] = length > 0.0 ? -dx / length : 0.0;

@@ -96,8 +96,9 @@ void add_ghost(Mesh& mesh, int source, const AxisImage* x, const AxisImage* y) {
 
 // The images of every particle within `band` of a side: mirrors across walls and outflows,
 // translations across periodic pairs, and the products of the two axes' images at the corners
-// (docs/method.md, "Boundaries"). Each ghost is named by a key, 8 x its source + which of the
-// source's (up to eight) images it is: ascending, and the same for the same image next time.
+// (docs/method.md, "Boundaries"). Each ghost is named by a key, 8 x its source's id + which of
+// the source's (up to eight) images it is: ascending (ids ascend with the index), and the same
+// for the same image next time, when particles before it have come or gone.
 void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh,
                  std::vector<long>& keys) {
   clear_ghosts(mesh);
@@ -111,7 +112,7 @@ void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh,
                                    image_across(d, Side::y_max, d.y_max, d.height(), false)};
     const int s = static_cast<int>(i);
     // (This order of the images keeps the triangulation of co-circular lattices as it was.)
-    const long key = 8L * s;
+    const long key = 8L * p.id[i];
     for (int a = 0; a < 2; ++a) {
       if (near_x[a]) {
         add_ghost(mesh, s, &x_images[a], nullptr);

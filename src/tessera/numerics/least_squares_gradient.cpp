@@ -17,7 +17,8 @@ constexpr double kIllConditioned = 1e-3;
 void inverse_or_principal(double mxx, double mxy, double myy, double& ixx, double& ixy, double& iyy) {
   const double det = mxx * myy - mxy * mxy;
   const double half_trace = 0.5 * (mxx + myy);
-  const double spread = std::hypot(0.5 * (mxx - myy), mxy);
+  const double half_difference = 0.5 * (mxx - myy);
+  const double spread = std::sqrt(half_difference * half_difference + mxy * mxy);
   const double largest = half_trace + spread, smallest = half_trace - spread;
   if (smallest > kIllConditioned * largest && det > 0.0) {
     ixx = myy / det;
@@ -30,7 +31,8 @@ void inverse_or_principal(double mxx, double mxy, double myy, double& ixx, doubl
   // The principal eigenvector e of M: (mxy, largest - mxx) or (largest - myy, mxy), whichever
   // is the longer (both are e, up to length, when M is not diagonal).
   double ex = mxy, ey = largest - mxx;
-  if (std::hypot(largest - myy, mxy) > std::hypot(ex, ey)) {
+  const double other_x = largest - myy;
+  if (other_x * other_x + mxy * mxy > ex * ex + ey * ey) {
     ex = largest - myy;
     ey = mxy;
   }
@@ -81,6 +83,47 @@ void LeastSquaresGradient::prepare(const Mesh& mesh, const PointPositions& point
   }
 }
 
+namespace {
+
+// The gradients of F fields in one pass: each face's neighbour and weights are read once for
+// all F, and each field's sum runs over the faces in the same order as alone (the same bits).
+template <int F>
+void gradient_pass(const Mesh& mesh, const int* neighbour, const double* wx, const double* wy,
+                   const LeastSquaresGradient& lsq, const FieldGradient* fields) {
+  const double* field[F];
+  double* grad_x[F];
+  double* grad_y[F];
+  for (int j = 0; j < F; ++j) {
+    field[j] = fields[j].field->data();
+    grad_x[j] = fields[j].grad_x->data();
+    grad_y[j] = fields[j].grad_y->data();
+  }
+  const int* offset = mesh.cell_face_offset.data();
+  const auto n = static_cast<long>(mesh.n_cells);
+#pragma omp parallel for schedule(guided)
+  for (long c = 0; c < n; ++c) {
+    double gx[F] = {}, gy[F] = {};
+    if (!lsq.skipped(c)) {
+      double own[F];
+      for (int j = 0; j < F; ++j) own[j] = field[j][c];
+      for (int k = offset[c]; k < offset[c + 1]; ++k) {
+        const int nb = neighbour[k];
+        for (int j = 0; j < F; ++j) {
+          const double change = field[j][nb] - own[j];
+          gx[j] += wx[k] * change;
+          gy[j] += wy[k] * change;
+        }
+      }
+    }
+    for (int j = 0; j < F; ++j) {
+      grad_x[j][c] = gx[j];
+      grad_y[j][c] = gy[j];
+    }
+  }
+}
+
+}  // namespace
+
 void LeastSquaresGradient::gradients(const Mesh& mesh, const CellStencil& stencil,
                                      std::initializer_list<FieldGradient> fields) const {
   const auto n = static_cast<long>(mesh.n_cells);
@@ -91,24 +134,14 @@ void LeastSquaresGradient::gradients(const Mesh& mesh, const CellStencil& stenci
   const int* neighbour = stencil.neighbour.data();
   const double* wx = weight_x_.data();
   const double* wy = weight_y_.data();
-#pragma omp parallel for schedule(guided)
-  for (long c = 0; c < n; ++c) {
-    if (skipped(c)) {
-      for (const FieldGradient& f : fields) (*f.grad_x)[c] = (*f.grad_y)[c] = 0.0;
-      continue;
-    }
-    const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];
-    for (const FieldGradient& f : fields) {
-      const double* field = f.field->data();
-      const double own = field[c];
-      double gx = 0.0, gy = 0.0;
-      for (int k = begin; k < end; ++k) {
-        const double change = field[neighbour[k]] - own;
-        gx += wx[k] * change;
-        gy += wy[k] * change;
-      }
-      (*f.grad_x)[c] = gx;
-      (*f.grad_y)[c] = gy;
+  // Up to four fields a pass (the hydro operator's density, pressure and two velocities).
+  const FieldGradient* next = fields.begin();
+  for (auto left = static_cast<long>(fields.size()); left > 0; left -= 4, next += 4) {
+    switch (left >= 4 ? 4 : left) {
+      case 4: gradient_pass<4>(mesh, neighbour, wx, wy, *this, next); break;
+      case 3: gradient_pass<3>(mesh, neighbour, wx, wy, *this, next); break;
+      case 2: gradient_pass<2>(mesh, neighbour, wx, wy, *this, next); break;
+      default: gradient_pass<1>(mesh, neighbour, wx, wy, *this, next); break;
     }
   }
 }

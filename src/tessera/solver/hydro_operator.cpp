@@ -89,7 +89,7 @@ void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,
     const double rho = q.density[c], c_sound = particles.sound_speed[c];
     const double noise_rho = kRoundOff * rho;
     const double noise_p = kRoundOff * (std::abs(q.pressure[c]) + rho * c_sound * c_sound);
-    const double noise_u = kRoundOff * (c_sound + std::hypot(q.velocity_x[c], q.velocity_y[c]));
+    const double noise_u = kRoundOff * (c_sound + std::sqrt(q.velocity_x[c] * q.velocity_x[c] + q.velocity_y[c] * q.velocity_y[c]));
     const double psi_rho = barth_jespersen_factor(mesh, coupling.stencil, q.density,
                                                   q.density_gx[c], q.density_gy[c], ci, noise_rho);
     const double psi_p = barth_jespersen_factor(mesh, coupling.stencil, q.pressure,

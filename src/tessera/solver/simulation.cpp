@@ -102,6 +102,8 @@ void Simulation::build_mesh() {
   if (domain_.periodic_x() || domain_.periodic_y())
     for (std::size_t i = 0; i < particles_.size(); ++i) domain_.wrap(particles_.x[i], particles_.y[i]);
   mesh_builder_.build(particles_, domain_, mesh_, points_);
+  ++timings_.mesh_builds;
+  if (!mesh_builder_.last_build_repaired()) ++timings_.fresh_triangulations;
 }
 
 // The fastest wave of each particle: the longitudinal elastic wave, c_L^2 = c^2 + 4 G / (3 rho)

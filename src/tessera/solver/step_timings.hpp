@@ -12,6 +12,9 @@ namespace tessera {
 struct StepTimings {
   double timestep = 0.0, coupling = 0.0, hydro = 0.0, deviatoric = 0.0, thermodynamics = 0.0;
   double motion = 0.0, boundaries = 0.0, mesh_motion = 0.0, mesh_rebuild = 0.0;  // [s]
+  // The meshes built (a rebuild builds again when the void population changed) and how many of
+  // those triangulated afresh instead of repairing the last triangulation.
+  long mesh_builds = 0, fresh_triangulations = 0;
 
   double total() const {
     return timestep + coupling + hydro + deviatoric + thermodynamics + motion + boundaries +

@@ -48,8 +48,8 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       // Unit normal from this cell toward the neighbour.
       const double sign = mesh.outward_sign(f, ci);
       const double nx = sign * mesh.face_normal_x[f], ny = sign * mesh.face_normal_y[f];
-      const double weight = length / std::hypot(points.x[nb_point] - points.x[c],
-                                                points.y[nb_point] - points.y[c]);
+      const double dx = points.x[nb_point] - points.x[c], dy = points.y[nb_point] - points.y[c];
+      const double weight = length / std::sqrt(dx * dx + dy * dy);
       if (mesh.is_boundary_face(f)) {
         // The mirror image across a wall moving at w along n has normal velocity 2 w - u_n;
         // an outflow's image moves with the cell.
