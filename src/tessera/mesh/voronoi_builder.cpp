@@ -103,13 +103,14 @@ void make_ghosts(const Particles& p, const Domain& d, double band, Mesh& mesh,
                  std::vector<long>& keys) {
   clear_ghosts(mesh);
   keys.clear();
+  const AxisImage x_images[2] = {image_across(d, Side::x_min, d.x_min, d.width(), true),
+                                 image_across(d, Side::x_max, d.x_max, d.width(), false)};
+  const AxisImage y_images[2] = {image_across(d, Side::y_min, d.y_min, d.height(), true),
+                                 image_across(d, Side::y_max, d.y_max, d.height(), false)};
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool near_x[2] = {p.x[i] - d.x_min < band, d.x_max - p.x[i] < band};
     const bool near_y[2] = {p.y[i] - d.y_min < band, d.y_max - p.y[i] < band};
-    const AxisImage x_images[2] = {image_across(d, Side::x_min, d.x_min, d.width(), true),
-                                   image_across(d, Side::x_max, d.x_max, d.width(), false)};
-    const AxisImage y_images[2] = {image_across(d, Side::y_min, d.y_min, d.height(), true),
-                                   image_across(d, Side::y_max, d.y_max, d.height(), false)};
+    if (!(near_x[0] || near_x[1] || near_y[0] || near_y[1])) continue;
     const int s = static_cast<int>(i);
     // (This order of the images keeps the triangulation of co-circular lattices as it was.)
     const long key = 8L * p.id[i];
@@ -139,17 +140,22 @@ bool inside(const Domain& d, double x, double y) {
   return in_x && in_y;
 }
 
+// The first particle (by index, whatever the thread count) outside the domain is named.
 void check_inside(const Particles& p, const Domain& d) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!inside(d, p.x[i], p.y[i]))
-      throw PhysicsError(fmt::format(
-          "{} {} (material index {}) at ({:.6g}, {:.6g}) m, moving at ({:.6g}, {:.6g}) m/s, "
-          "is outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m (or on a wall): it "
-          "crossed a wall in one step; lower run.cfl or rebuild the mesh more often "
-          "(run.mesh_rebuild_every)",
-          p.is_void[i] ? "void particle" : "particle", i, p.material[i], p.x[i], p.y[i], p.u[i],
-          p.v[i], d.x_min, d.x_max, d.y_min, d.y_max));
-  }
+  const auto n = static_cast<long>(p.size());
+  long first_outside = n;
+#pragma omp parallel for schedule(guided) reduction(min : first_outside)
+  for (long i = 0; i < n; ++i)
+    if (!inside(d, p.x[i], p.y[i])) first_outside = std::min(first_outside, i);
+  if (first_outside == n) return;
+  const auto i = static_cast<std::size_t>(first_outside);
+  throw PhysicsError(fmt::format(
+      "{} {} (material index {}) at ({:.6g}, {:.6g}) m, moving at ({:.6g}, {:.6g}) m/s, "
+      "is outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m (or on a wall): it "
+      "crossed a wall in one step; lower run.cfl or rebuild the mesh more often "
+      "(run.mesh_rebuild_every)",
+      p.is_void[i] ? "void particle" : "particle", i, p.material[i], p.x[i], p.y[i], p.u[i],
+      p.v[i], d.x_min, d.x_max, d.y_min, d.y_max));
 }
 
 // Barycentric coordinates of point (px, py) in the triangle of points a, b, c.
