@@ -55,6 +55,7 @@ struct DelaunayTriangulation::State {
   double frame[4] = {0.0, 0.0, 0.0, 0.0};
   std::vector<VertexHandle> handle;
   std::vector<FaceHandle> triangles;  // the finite triangles, in the order of out's arrays
+  bool same_faces = false;  // the last repair left the finite faces as they were (only flips)
   std::vector<double> last_x, last_y;  // the points' positions
   bool valid = false;
   // Repair work arrays.
@@ -63,6 +64,7 @@ struct DelaunayTriangulation::State {
   std::vector<std::uint8_t> held;      // per point: moved at the end, one by one
   std::vector<std::uint8_t> inverted;  // per triangle of the last triangulation
   std::vector<std::uint8_t> moved;     // per point of the last triangulation: it moved since
+  std::vector<Point> now;              // per point of the last triangulation: where it is now
   // Whether point `last_index` of the last triangulation moved (a held point counts: it will).
   bool moved_point(int last_index) const { return last_index >= 0 && moved[last_index] != 0; }
   std::vector<VertexHandle> leaving;
@@ -73,8 +75,8 @@ struct DelaunayTriangulation::State {
   void build_fresh(const PointPositions& points, const double frame_box[4]);
   bool repair(const PointPositions& points, std::span<const long> new_real_ids,
               std::span<const long> new_ghost_keys, const TriangleArrays& last);
-  bool restore_delaunay(const PointPositions& points, const TriangleArrays& last);
-  Point position(const PointPositions& points, int last_index) const;
+  bool restore_delaunay(const TriangleArrays& last);
+  Point position(int last_index) const;
   void copy_out(std::size_t n_points, TriangleArrays& out);
 };
 
@@ -138,10 +140,12 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
   held.assign(n, 0);
   const auto n_last = static_cast<long>(handle.size());
   moved.resize(n_last);
+  now.resize(n_last);
 #pragma omp parallel for schedule(guided)
   for (long p = 0; p < n_last; ++p) {
-    const int now = new_index[p];
-    moved[p] = now >= 0 && (points.x[now] != last_x[p] || points.y[now] != last_y[p]);
+    const int i = new_index[p];
+    moved[p] = i >= 0 && (points.x[i] != last_x[p] || points.y[i] != last_y[p]);
+    now[p] = moved[p] ? Point(points.x[i], points.y[i]) : Point(last_x[p], last_y[p]);
   }
   const auto n_triangles = static_cast<long>(triangles.size());
   inverted.assign(n_triangles, 0);
@@ -152,8 +156,8 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
     for (long t = 0; t < n_triangles; ++t) {
       const int* c = &last.corner[3 * t];
       const bool ok = !(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2])) ||
-                      CGAL::orientation(position(points, c[0]), position(points, c[1]),
-                                        position(points, c[2])) == CGAL::LEFT_TURN;
+                      CGAL::orientation(position(c[0]), position(c[1]),
+                                        position(c[2])) == CGAL::LEFT_TURN;
       inverted[t] = ok ? 0 : 1;
       upright = upright && ok;
     }
@@ -165,6 +169,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
         const int c = last.corner[3 * t + j];
         if (c >= 0 && new_index[c] >= 0 && !held[new_index[c]]) {
           held[new_index[c]] = 1;
+          now[c] = Point(last_x[c], last_y[c]);
           ++n_held;
         }
       }
@@ -178,7 +183,10 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
     if (!held[i]) new_handle[i]->set_point(Point(points.x[i], points.y[i]));
     new_handle[i]->info() = static_cast<int>(i);
   }
-  if (!restore_delaunay(points, last)) return false;
+  if (!restore_delaunay(last)) return false;
+  // Flips change faces in place: with no point removed or inserted the finite faces are the
+  // same objects as before, in the same order (copy_out keeps their numbers).
+  same_faces = leaving.empty() && arriving.empty() && n_held == 0;
   for (const VertexHandle v : leaving) dt.remove(v);
   for (long i = 0; i < n_points; ++i) {
     if (!held[i]) continue;
@@ -204,8 +212,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
 // across it is flipped, and the edges around the two new triangles are tested again, until
 // none is left (the same in-circle test, with its perturbation of co-circular points, as
 // CGAL's insertion). The edges are first tested in threads; the flips are serial.
-bool DelaunayTriangulation::State::restore_delaunay(const PointPositions& points,
-                                                    const TriangleArrays& last) {
+bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) {
   const auto n_triangles = static_cast<long>(triangles.size());
   flip_edge.assign(3 * n_triangles, 0);
 #pragma omp parallel for schedule(guided)
@@ -218,8 +225,8 @@ bool DelaunayTriangulation::State::restore_delaunay(const PointPositions& points
       const int across = last.neighbour[3 * g] == t ? d[0] : last.neighbour[3 * g + 1] == t ? d[1] : d[2];
       // Four points where they were: the edge was Delaunay and still is.
       if (!(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2]) || moved_point(across))) continue;
-      if (dt.side_of_oriented_circle(position(points, c[0]), position(points, c[1]),
-                                     position(points, c[2]), position(points, across),
+      if (dt.side_of_oriented_circle(position(c[0]), position(c[1]),
+                                     position(c[2]), position(across),
                                      true) == CGAL::ON_POSITIVE_SIDE)
         flip_edge[3 * t + j] = 1;
     }
@@ -254,24 +261,26 @@ bool DelaunayTriangulation::State::restore_delaunay(const PointPositions& points
 
 // Where point `last_index` of the last triangulation is now (a frame point; a ghost that is
 // leaving or a held point: where it was).
-Point DelaunayTriangulation::State::position(const PointPositions& points, int last_index) const {
+Point DelaunayTriangulation::State::position(int last_index) const {
   if (last_index < 0) {
     const int k = -1 - last_index;
     return Point(frame[k & 1], frame[2 + (k >> 1)]);
   }
-  const int now = new_index[last_index];
-  return now >= 0 && !held[now] ? Point(points.x[now], points.y[now])
-                                : Point(last_x[last_index], last_y[last_index]);
+  return now[last_index];
 }
 
-// One serial pass numbers CGAL's finite triangles; the copy into flat arrays and the
-// circumcentres then run in threads (reading the triangulation only).
+// One serial pass numbers CGAL's finite triangles (unless a repair only flipped edges: they keep
+// their numbers); the copy into flat arrays and the circumcentres then run in threads (reading
+// the triangulation only).
 void DelaunayTriangulation::State::copy_out(std::size_t n_points, TriangleArrays& out) {
-  triangles.clear();
-  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
-    f->info() = static_cast<int>(triangles.size());
-    triangles.push_back(f);
+  if (!same_faces) {
+    triangles.clear();
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+      f->info() = static_cast<int>(triangles.size());
+      triangles.push_back(f);
+    }
   }
+  same_faces = false;
   const auto n_triangles = static_cast<long>(triangles.size());
   out.corner.resize(3 * n_triangles);
   out.neighbour.resize(3 * n_triangles);
