@@ -144,6 +144,9 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
                                {components[1], gx[1], gy[1]},
                                {components[2], gx[2], gy[2]}});
 
+  const double* value[3] = {components[0]->data(), components[1]->data(), components[2]->data()};
+  const double* slope_x[3] = {gx[0]->data(), gx[1]->data(), gx[2]->data()};
+  const double* slope_y[3] = {gy[0]->data(), gy[1]->data(), gy[2]->data()};
   const auto n_faces = static_cast<long>(mesh.n_faces());
   face_traction_x_.resize(n_faces);
   face_traction_y_.resize(n_faces);
@@ -151,10 +154,12 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
 #pragma omp parallel for schedule(guided)
   for (long f = 0; f < n_faces; ++f) {
     const FaceKind kind = coupling.face_kind[f];
-    if (kind == FaceKind::free_surface || face_parted[f]) {
+    const bool void_only = particles.is_void[mesh.face_left[f]] &&
+                           (mesh.is_boundary_face(f) || particles.is_void[mesh.particle_of(mesh.face_right[f])]);
+    if (kind == FaceKind::free_surface || face_parted[f] || void_only) {
       // Void/material face (criterion ii) or a face the hydro step let part (HydroOperator::
       // face_parted: tension beyond the limit, or a slip interface in tension): no traction,
-      // no work.
+      // no work; and none between void cells or at the void's walls (no stress, no gradient).
       face_traction_x_[f] = face_traction_y_[f] = face_power_[f] = 0.0;
       continue;
     }
@@ -165,7 +170,7 @@ void DeviatoricOperator::strength_flux(double dt, const Mesh& mesh, const PointP
     auto edge_stress = [&](int c, double out[3]) {
       const int s = mesh.particle_of(c);
       const double dx = mx - points.x[c], dy = my - points.y[c];
-      for (int k = 0; k < 3; ++k) out[k] = (*components[k])[c] + (*gx[k])[s] * dx + (*gy[k])[s] * dy;
+      for (int k = 0; k < 3; ++k) out[k] = value[k][c] + slope_x[k][s] * dx + slope_y[k][s] * dy;
     };
     const int l = mesh.face_left[f], r = mesh.face_right[f];
     double left[3], right[3];
