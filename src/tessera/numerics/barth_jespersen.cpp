@@ -15,14 +15,20 @@ double barth_jespersen_factor(const Mesh& mesh, const CellStencil& stencil,
     lowest = std::min(lowest, value);
     highest = std::max(highest, value);
   }
-  double psi = 1.0;
+  // psi = min over the faces of (highest - own) / delta for delta > 0 and (lowest - own) /
+  // delta for delta < 0. Each numerator is fixed and of the sign of its deltas, so each minimum
+  // is at the largest |delta| (division is monotone, so this is the same to the bit).
+  double rising = 0.0, falling = 0.0;
   for (int k = begin; k < end; ++k) {
     const double delta = grad_x * stencil.to_face_x[k] + grad_y * stencil.to_face_y[k];
     if (delta > insignificant)
-      psi = std::min(psi, (highest - own) / delta);
+      rising = std::max(rising, delta);
     else if (delta < -insignificant)
-      psi = std::min(psi, (lowest - own) / delta);
+      falling = std::min(falling, delta);
   }
+  double psi = 1.0;
+  if (rising > 0.0) psi = std::min(psi, (highest - own) / rising);
+  if (falling < 0.0) psi = std::min(psi, (lowest - own) / falling);
   return std::max(0.0, psi);
 }
 
