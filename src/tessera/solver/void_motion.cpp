@@ -32,7 +32,10 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       }
     void_face_length_[c] = length;
   }
-#pragma omp parallel for schedule(guided)
+// The work is in the void cells, which lie together in the index range (a region's particles
+// are made one after another, new void comes at the end): guided scheduling's first chunk, half
+// the range, would hand one thread nearly all of it; chunks on demand share it out.
+#pragma omp parallel for schedule(dynamic, 1024)
   for (long c = 0; c < n; ++c) {
     new_u_[c] = particles.u[c];
     new_v_[c] = particles.v[c];
