@@ -189,6 +189,13 @@ void phase_counters(benchmark::State& state, const StepTimings& phases, long ste
   state.counters["ms_boundaries"] = per_step * phases.boundaries;
   state.counters["ms_mesh_motion"] = per_step * phases.mesh_motion;
   state.counters["ms_mesh_rebuild"] = per_step * phases.mesh_rebuild;
+  state.counters["ms_hydro_reconstruction"] = per_step * phases.hydro_parts.reconstruction;
+  state.counters["ms_hydro_riemann"] = per_step * phases.hydro_parts.riemann;
+  state.counters["ms_hydro_update"] = per_step * phases.hydro_parts.update;
+  state.counters["ms_deviatoric_gradients"] = per_step * phases.deviatoric_parts.gradients;
+  state.counters["ms_deviatoric_predictor"] = per_step * phases.deviatoric_parts.predictor;
+  state.counters["ms_deviatoric_flux"] = per_step * phases.deviatoric_parts.flux;
+  state.counters["ms_deviatoric_corrector"] = per_step * phases.deviatoric_parts.corrector;
   state.counters["mesh_builds"] = static_cast<double>(phases.mesh_builds);
   state.counters["fresh_builds"] = static_cast<double>(phases.fresh_triangulations);
 }

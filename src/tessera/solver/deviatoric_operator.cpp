@@ -73,12 +73,18 @@ void DeviatoricOperator::apply(double dt, const Mesh& mesh, const PointPositions
                                const MaterialTable& materials,
                                const std::vector<double>& face_velocity,
                                const std::vector<std::uint8_t>& face_parted, Particles& particles) {
+  PhaseClock clock;
   velocity_gradient(mesh, coupling, particles, hydro_gradient_);  // of u~
+  clock.lap(timings_.gradients);
   predict_stress(dt, coordinates, materials, particles);          // stage 1
+  clock.lap(timings_.predictor);
   strength_flux(dt, mesh, points, coupling, coordinates, face_velocity, face_parted,
                 particles);                                       // stage 2
+  clock.lap(timings_.flux);
   velocity_gradient(mesh, coupling, particles, final_gradient_);  // of u^{n+1}
+  clock.lap(timings_.gradients);
   final_stress(dt, coordinates, materials, particles);            // stage 3
+  clock.lap(timings_.corrector);
 }
 
 // Least-squares velocity gradients over coupled neighbours (eq. 32's "plane fitted to the

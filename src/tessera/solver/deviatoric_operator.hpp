@@ -21,6 +21,7 @@
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 #include "tessera/solver/cell_coupling.hpp"
+#include "tessera/solver/step_timings.hpp"
 
 namespace tessera {
 
@@ -44,6 +45,8 @@ class DeviatoricOperator {
 
   // Plastic work done in the last apply(), summed over particles [J per metre of depth].
   double plastic_work() const { return plastic_work_; }
+  // Wall time in each part of apply() so far (solver/step_timings.hpp).
+  const DeviatoricTimings& timings() const { return timings_; }
 
  private:
   struct VelocityGradient {
@@ -68,6 +71,7 @@ class DeviatoricOperator {
   std::vector<double> predicted_xy_gx_, predicted_xy_gy_;
   std::vector<double> face_traction_x_, face_traction_y_, face_power_;
   std::vector<double> plastic_work_per_particle_;
+  DeviatoricTimings timings_;
   double plastic_work_ = 0.0;
 };
 

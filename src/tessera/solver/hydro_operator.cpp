@@ -29,9 +29,13 @@ HydroOperator::HydroOperator(std::shared_ptr<const RiemannSolver> riemann,
 void HydroOperator::apply(double dt, const Mesh& mesh, const PointPositions& points,
                           const CellCoupling& coupling, const Coordinates& coordinates,
                           const MaterialTable& materials, Particles& particles) {
+  PhaseClock clock;
   reconstruct(mesh, coupling, particles);
+  clock.lap(timings_.reconstruction);
   solve_faces(mesh, points, coupling, coordinates, materials, particles);
+  clock.lap(timings_.riemann);
   update_cells(dt, mesh, coordinates, particles);
+  clock.lap(timings_.update);
 }
 
 void HydroOperator::reconstruct(const Mesh& mesh, const CellCoupling& coupling,

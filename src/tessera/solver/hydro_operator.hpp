@@ -25,6 +25,7 @@
 #include "tessera/solver/cell_coupling.hpp"
 #include "tessera/solver/hydro_face_rules.hpp"
 #include "tessera/solver/run_control.hpp"
+#include "tessera/solver/step_timings.hpp"
 
 namespace tessera {
 
@@ -47,6 +48,8 @@ class HydroOperator {
   const std::vector<double>& face_pressure() const { return face_pressure_; }
   // The same as the face's right cell sees them.
   const std::vector<double>& face_velocity_right() const { return face_velocity_right_; }
+  // Wall time in each part of apply() so far (solver/step_timings.hpp).
+  const HydroTimings& timings() const { return timings_; }
   // 1 where the two sides of the face saw different results: they part.
   const std::vector<std::uint8_t>& face_parted() const { return face_parted_; }
 
@@ -66,6 +69,7 @@ class HydroOperator {
   std::vector<double> face_velocity_, face_pressure_;              // left cell's view
   std::vector<double> face_velocity_right_, face_pressure_right_;  // right cell's view
   std::vector<std::uint8_t> face_parted_;
+  HydroTimings timings_;
   std::vector<std::uint8_t> smooth_velocity_;  // per cell: bit 1 u, bit 2 v smooth (not limited)
 };
 

@@ -79,7 +79,12 @@ class Simulation {
   const RunControl& run_control() const { return run_; }
   const Coordinates& coordinates() const { return *coordinates_; }
   // Wall time per phase of step() since this simulation was made (solver/step_timings.hpp).
-  const StepTimings& timings() const { return timings_; }
+  StepTimings timings() const {
+    StepTimings all = timings_;
+    all.hydro_parts = hydro_.timings();
+    all.deviatoric_parts = deviatoric_.timings();
+    return all;
+  }
 
  private:
   void note_what_the_problem_has();  // any_strength_, any_failure_, has_void_

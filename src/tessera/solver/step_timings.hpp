@@ -4,10 +4,22 @@
 // the stable timestep, the face classification and least-squares factorisation, the hydro
 // operator (with its boundary fluxes), the deviatoric operator, the equation of state, the
 // particle and void motion, the outflow and inflow particles, and the mesh of the next level
-// (convected, or rebuilt with its void population).
+// (convected, or rebuilt with its void population); and the two operators' parts.
 #include <chrono>
 
 namespace tessera {
+
+// The hydro operator's three parts (section 3.3): the MUSCL reconstruction with its gradients
+// and limiting, the Riemann problems of the faces, the flux update of the cells.
+struct HydroTimings {
+  double reconstruction = 0.0, riemann = 0.0, update = 0.0;  // [s]
+};
+
+// The deviatoric operator's parts (section 3.4): the two velocity-gradient fits, stage 1 (the
+// predicted stress), stage 2 (the strength fluxes and the update) and stage 3 (the final stress).
+struct DeviatoricTimings {
+  double gradients = 0.0, predictor = 0.0, flux = 0.0, corrector = 0.0;  // [s]
+};
 
 struct StepTimings {
   double timestep = 0.0, coupling = 0.0, hydro = 0.0, deviatoric = 0.0, thermodynamics = 0.0;
@@ -15,6 +27,9 @@ struct StepTimings {
   // The meshes built (a rebuild builds again when the void population changed) and how many of
   // those triangulated afresh instead of repairing the last triangulation.
   long mesh_builds = 0, fresh_triangulations = 0;
+  // The two operators' phases split into their parts.
+  HydroTimings hydro_parts;
+  DeviatoricTimings deviatoric_parts;
 
   double total() const {
     return timestep + coupling + hydro + deviatoric + thermodynamics + motion + boundaries +
