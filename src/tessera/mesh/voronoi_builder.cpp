@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
+#include "tessera/core/first_index.hpp"
 #include "tessera/mesh/delaunay_triangulation.hpp"
 #include "tessera/mesh/geometry.hpp"
 
@@ -143,10 +144,7 @@ bool inside(const Domain& d, double x, double y) {
 // The first particle (by index, whatever the thread count) outside the domain is named.
 void check_inside(const Particles& p, const Domain& d) {
   const auto n = static_cast<long>(p.size());
-  long first_outside = n;
-#pragma omp parallel for schedule(guided) reduction(min : first_outside)
-  for (long i = 0; i < n; ++i)
-    if (!inside(d, p.x[i], p.y[i])) first_outside = std::min(first_outside, i);
+  const long first_outside = first_index_where(n, [&](long i) { return !inside(d, p.x[i], p.y[i]); });
   if (first_outside == n) return;
   const auto i = static_cast<std::size_t>(first_outside);
   throw PhysicsError(fmt::format(

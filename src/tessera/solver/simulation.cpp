@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
+#include "tessera/core/first_index.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
 #include "tessera/solver/particle_motion.hpp"
 #include "tessera/solver/thermodynamics.hpp"
@@ -326,16 +327,13 @@ void Simulation::move_particles(double dt) {
 // The first particle (by index, whatever the thread count) whose state is not physical.
 void Simulation::check_state() const {
   const auto n = static_cast<long>(particles_.size());
-  long first_bad = n;
-#pragma omp parallel for schedule(guided) reduction(min : first_bad)
-  for (long i = 0; i < n; ++i) {
+  const long first_bad = first_index_where(n, [&](long i) {
     const bool finite = std::isfinite(particles_.u[i]) && std::isfinite(particles_.v[i]) &&
                         std::isfinite(particles_.internal_energy[i]) &&
                         std::isfinite(particles_.pressure[i]) && std::isfinite(particles_.x[i]) &&
                         std::isfinite(particles_.y[i]);
-    if (!finite || !(particles_.density[i] > 0.0) || !(particles_.mass[i] > 0.0))
-      first_bad = std::min(first_bad, i);
-  }
+    return !finite || !(particles_.density[i] > 0.0) || !(particles_.mass[i] > 0.0);
+  });
   if (first_bad == n) return;
   const auto i = static_cast<std::size_t>(first_bad);
   throw PhysicsError(fmt::format(
