@@ -147,3 +147,29 @@ TEST(Strength, FluidsAreUntouchedByTheDeviatoricOperator) {
 
 }  // namespace
 }  // namespace tessera
+
+namespace tessera {
+namespace {
+
+// A particle squeezed against a wall never crosses it (solver/simulation.cpp, move_particles):
+// cold gas streaming at 5 m/s into the wall x = 0, one particle of the first column a ten-
+// thousandth of the spacing from the wall. Its cell's centroid moves toward the wall at about
+// half the stream's speed, a hundred times its distance in one step; it covers at most half of
+// that distance a step instead, and the run goes on (the mesh would have no cell for it).
+TEST(Simulation, AParticleSqueezedAgainstAWallNeverCrossesIt) {
+  const double gamma = 1.4;
+  Particles p = jittered_gas(10, 0.0, 1.0, 1e-3, gamma, 1);
+  for (std::size_t i = 0; i < p.size(); ++i) p.u[i] = -5.0;
+  p.x[30] = 1e-5;  // the first column's fourth particle, next to the wall
+  RunControl run;
+  run.end_time = 1.0;
+  Simulation sim(Domain{0, 1, 0, 1}, ideal_gas_table(gamma), p, run);
+  for (int s = 0; s < 5; ++s) {
+    sim.step(1e30);
+    for (std::size_t i = 0; i < sim.particles().size(); ++i) ASSERT_GT(sim.particles().x[i], 0.0) << i;
+  }
+  EXPECT_LT(sim.particles().x[30], 1e-5);
+}
+
+}  // namespace
+}  // namespace tessera

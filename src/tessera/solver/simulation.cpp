@@ -290,9 +290,11 @@ void Simulation::move_particles(double dt) {
   const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
 #pragma omp parallel for schedule(guided)
   for (long i = 0; i < n; ++i) {
-    if (kinematic_void && particles_.is_void[i]) {
-      double dx = 0.5 * dt * (old_u_[i] + particles_.u[i]);
-      double dy = 0.5 * dt * (old_v_[i] + particles_.v[i]);
+    double dx, dy;
+    const bool kinematic = kinematic_void && particles_.is_void[i];
+    if (kinematic) {
+      dx = 0.5 * dt * (old_u_[i] + particles_.u[i]);
+      dy = 0.5 * dt * (old_v_[i] + particles_.v[i]);
       // The void has no timestep of its own: a void particle moves at most a fraction of its
       // cell's size in a step, lagging behind (and then removed) rather than jumping.
       const double limit =
@@ -302,25 +304,29 @@ void Simulation::move_particles(double dt) {
         dx *= limit / distance;
         dy *= limit / distance;
       }
-      // Toward a side it covers at most half its distance from it, so it never crosses.
-      for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
-        const int f = mesh_.cell_faces[k];
-        if (!mesh_.is_boundary_face(f)) continue;
-        const double nx = mesh_.face_normal_x[f], ny = mesh_.face_normal_y[f];  // outward
-        const int g = mesh_.face_right[f];
-        const double gap = 0.5 * ((points_.x[g] - points_.x[i]) * nx + (points_.y[g] - points_.y[i]) * ny);
-        const double toward = dx * nx + dy * ny;
-        if (toward > 0.5 * gap) {
-          dx -= (toward - 0.5 * gap) * nx;
-          dy -= (toward - 0.5 * gap) * ny;
-        }
-      }
-      particles_.x[i] += dx;
-      particles_.y[i] += dy;
-      continue;
+    } else {
+      dx = dt * (face_u_[i] + 0.5 * (particles_.u[i] - old_u_[i]));
+      dy = dt * (face_v_[i] + 0.5 * (particles_.v[i] - old_v_[i]));
     }
-    particles_.x[i] += dt * (face_u_[i] + 0.5 * (particles_.u[i] - old_u_[i]));
-    particles_.y[i] += dt * (face_v_[i] + 0.5 * (particles_.v[i] - old_v_[i]));
+    // Toward a wall a particle covers at most half its distance from it, so it never crosses:
+    // a material particle squeezed against a wall (an ejected fragment thrown back onto the
+    // inflow wall of the high-velocity impacts) stops short of it, where eq. (45) alone could
+    // carry it through. A kinematic void particle keeps the same distance from an outflow side
+    // too (a material particle leaves through one: solver/outflow_sides.hpp).
+    for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
+      const int f = mesh_.cell_faces[k];
+      if (!(kinematic ? mesh_.is_boundary_face(f) : mesh_.is_wall_face(f))) continue;
+      const double nx = mesh_.face_normal_x[f], ny = mesh_.face_normal_y[f];  // outward
+      const int g = mesh_.face_right[f];
+      const double gap = 0.5 * ((points_.x[g] - points_.x[i]) * nx + (points_.y[g] - points_.y[i]) * ny);
+      const double toward = dx * nx + dy * ny;
+      if (toward > 0.5 * gap) {
+        dx -= (toward - 0.5 * gap) * nx;
+        dy -= (toward - 0.5 * gap) * ny;
+      }
+    }
+    particles_.x[i] += dx;
+    particles_.y[i] += dy;
   }
 }
 
