@@ -97,8 +97,9 @@ void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
 }
 
 // Moves the last triangulation's points to their new places, removes the particles and ghosts
-// that left and inserts the ones that came, and flips edges back to Delaunay. False (the triangulation is
-// then no longer usable) when a triangle turned over or a flip would be ill-posed.
+// that left and inserts the ones that came, and flips edges back to Delaunay. False (the
+// triangulation is then no longer usable) when a triangle turned over or a flip would be
+// ill-posed.
 bool DelaunayTriangulation::State::repair(const PointPositions& points,
                                           std::span<const long> new_real_ids,
                                           std::span<const long> new_ghost_keys,
@@ -135,8 +136,8 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
     return false;
   // Every triangle must still turn counter-clockwise. Where one would turn over, its corners
   // are held where they were (and moved one by one at the end, as CGAL removes and inserts a
-  // point), until none would; the leaving ghosts stay where they were. The tests read the last
-  // triangulation's flat arrays, not CGAL's linked faces.
+  // point), until none would; the points that are leaving stay where they were. The tests read
+  // the last triangulation's flat arrays, not CGAL's linked faces.
   held.assign(n, 0);
   const auto n_last = static_cast<long>(handle.size());
   moved.resize(n_last);
