@@ -55,6 +55,7 @@ struct DelaunayTriangulation::State {
   double frame[4] = {0.0, 0.0, 0.0, 0.0};
   std::vector<VertexHandle> handle;
   std::vector<FaceHandle> triangles;  // the finite triangles, in the order of out's arrays
+  std::vector<int> triangle_key, key_start;  // numbering the triangles by their lowest point
   bool same_faces = false;  // the last repair left the finite faces as they were (only flips)
   std::vector<double> last_x, last_y;  // the points' positions
   bool valid = false;
@@ -71,13 +72,15 @@ struct DelaunayTriangulation::State {
   std::vector<int> arriving;
   std::vector<std::uint8_t> flip_edge;
   std::vector<std::pair<FaceHandle, int>> to_test;
+  std::vector<int> flipped;  // triangles changed by the flips (repeats allowed)
 
   void build_fresh(const PointPositions& points, const double frame_box[4]);
   bool repair(const PointPositions& points, std::span<const long> new_real_ids,
               std::span<const long> new_ghost_keys, const TriangleArrays& last);
   bool restore_delaunay(const TriangleArrays& last);
   Point position(int last_index) const;
-  void copy_out(std::size_t n_points, TriangleArrays& out);
+  void copy_out(const PointPositions& points, TriangleArrays& out);
+  void copy_triangle(long t, TriangleArrays& out) const;
 };
 
 void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
@@ -233,6 +236,7 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
     }
   }
   to_test.clear();
+  flipped.clear();
   for (long e = 0; e < 3 * n_triangles; ++e) {
     if (!flip_edge[e]) continue;
     const FaceHandle f = triangles[e / 3];
@@ -256,6 +260,13 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
       to_test.emplace_back(f, j);
       to_test.emplace_back(g, j);
     }
+    // The two triangles and their neighbours (whose links to them changed) change in the flat
+    // arrays; every other triangle keeps its corners and neighbours.
+    for (const FaceHandle h : {f, g}) {
+      flipped.push_back(h->info());
+      for (int j = 0; j < 3; ++j)
+        if (!dt.is_infinite(h->neighbor(j))) flipped.push_back(h->neighbor(j)->info());
+    }
   }
   return true;
 }
@@ -270,39 +281,73 @@ Point DelaunayTriangulation::State::position(int last_index) const {
   return now[last_index];
 }
 
-// One serial pass numbers CGAL's finite triangles (unless a repair only flipped edges: they keep
-// their numbers); the copy into flat arrays and the circumcentres then run in threads (reading
-// the triangulation only).
-void DelaunayTriangulation::State::copy_out(std::size_t n_points, TriangleArrays& out) {
-  if (!same_faces) {
-    triangles.clear();
+// Triangle t's corners (its lowest point first, then counter-clockwise) and its neighbours
+// across the edges opposite them (-1 beyond the frame).
+void DelaunayTriangulation::State::copy_triangle(long t, TriangleArrays& out) const {
+  const FaceHandle f = triangles[t];
+  int first = 0;
+  for (int j = 1; j < 3; ++j)
+    if (f->vertex(j)->info() < f->vertex(first)->info()) first = j;
+  for (int j = 0; j < 3; ++j) {
+    const int k = (first + j) % 3;
+    out.corner[3 * t + j] = f->vertex(k)->info();
+    const FaceHandle g = f->neighbor(k);
+    out.neighbour[3 * t + j] = dt.is_infinite(g) ? -1 : g->info();
+  }
+}
+
+// One serial pass numbers CGAL's finite triangles, and the copy into flat arrays runs in threads
+// (reading the triangulation only). After a repair that only flipped edges the triangles keep
+// their numbers, and only the flipped ones and their neighbours are copied again. The
+// circumcentres are computed from the flat arrays.
+void DelaunayTriangulation::State::copy_out(const PointPositions& points, TriangleArrays& out) {
+  const std::size_t n_points = points.x.size();
+  if (same_faces) {
+    for (const int t : flipped) copy_triangle(t, out);
+  } else {
+    // Numbered by their lowest point (a counting sort; frame points count as the highest), so
+    // the triangles around consecutive particles are near each other in memory.
+    const int n_keys = static_cast<int>(n_points) + 1;
+    triangle_key.clear();
+    key_start.assign(n_keys + 1, 0);
     for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
-      f->info() = static_cast<int>(triangles.size());
-      triangles.push_back(f);
+      int key = n_keys - 1;
+      for (int j = 0; j < 3; ++j) {
+        const int i = f->vertex(j)->info();
+        if (i >= 0) key = std::min(key, i);
+      }
+      triangle_key.push_back(key);
+      ++key_start[key + 1];
     }
+    for (int k = 0; k < n_keys; ++k) key_start[k + 1] += key_start[k];
+    triangles.resize(triangle_key.size());
+    std::size_t t = 0;
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f, ++t) {
+      const int index = key_start[triangle_key[t]]++;
+      f->info() = index;
+      triangles[index] = f;
+    }
+    const auto n_triangles = static_cast<long>(triangles.size());
+    out.corner.resize(3 * n_triangles);
+    out.neighbour.resize(3 * n_triangles);
+#pragma omp parallel for schedule(guided)
+    for (long i = 0; i < n_triangles; ++i) copy_triangle(i, out);
   }
   same_faces = false;
   const auto n_triangles = static_cast<long>(triangles.size());
-  out.corner.resize(3 * n_triangles);
-  out.neighbour.resize(3 * n_triangles);
   out.centre_x.resize(n_triangles);
   out.centre_y.resize(n_triangles);
+  const auto at = [&](int i) {
+    if (i >= 0) return Point(points.x[i], points.y[i]);
+    const int k = -1 - i;
+    return Point(frame[k & 1], frame[2 + (k >> 1)]);
+  };
 #pragma omp parallel for schedule(guided)
   for (long t = 0; t < n_triangles; ++t) {
-    const FaceHandle f = triangles[t];
-    int first = 0;
-    for (int j = 1; j < 3; ++j)
-      if (f->vertex(j)->info() < f->vertex(first)->info()) first = j;
-    for (int j = 0; j < 3; ++j) {
-      const int k = (first + j) % 3;
-      out.corner[3 * t + j] = f->vertex(k)->info();
-      const FaceHandle g = f->neighbor(k);
-      out.neighbour[3 * t + j] = dt.is_infinite(g) ? -1 : g->info();
-    }
-    const Point c = CGAL::circumcenter(f->vertex(first)->point(), f->vertex((first + 1) % 3)->point(),
-                                       f->vertex((first + 2) % 3)->point());
-    out.centre_x[t] = c.x();
-    out.centre_y[t] = c.y();
+    const int* c = &out.corner[3 * t];
+    const Point centre = CGAL::circumcenter(at(c[0]), at(c[1]), at(c[2]));
+    out.centre_x[t] = centre.x();
+    out.centre_y[t] = centre.y();
   }
   out.point_triangle.resize(n_points);
   const auto n = static_cast<long>(n_points);
@@ -339,7 +384,7 @@ TriangulationKind DelaunayTriangulation::triangulate(const PointPositions& point
   }
   s.real_ids.assign(real_ids.begin(), real_ids.end());
   s.ghost_keys.assign(ascending ? ghost_keys.begin() : ghost_keys.end(), ghost_keys.end());
-  s.copy_out(points.x.size(), out);
+  s.copy_out(points, out);
   s.last_x = points.x;
   s.last_y = points.y;
   s.valid = ascending;

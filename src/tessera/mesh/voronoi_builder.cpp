@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -31,10 +30,6 @@ constexpr double kInitialBandSpacings = 3.0;
 
 struct UnionFind {
   std::vector<int> parent;
-  void reset(int n) {
-    parent.resize(n);
-    std::iota(parent.begin(), parent.end(), 0);
-  }
   int find(int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
@@ -216,7 +211,9 @@ class Builder {
   TriangulationKind kind_ = TriangulationKind::fresh;
   TriangleArrays tri_;
   std::vector<long> ghost_key_;
-  std::vector<std::uint8_t> degenerate_edge_;  // 3 per triangle
+  std::vector<std::uint8_t> degenerate_edge_;   // 3 per triangle
+  std::vector<std::uint8_t> degenerate_count_;  // per triangle: its degenerate edges
+  std::vector<int> in_larger_set_;              // triangles in merged sets of three or more
   UnionFind merged_;
   std::vector<int> root_;                // per triangle: its merged set's root
   std::vector<int> representative_;      // per root: the triangle that places its vertex
@@ -285,55 +282,88 @@ bool Builder::triangulate(double band) {
 }
 
 // Co-circular points (square lattices) give triangles with one circumcentre: merge them into
-// one Voronoi vertex so no zero-length face is made. The edges are tested in threads; the
-// merging is serial. Each merged set's vertex is placed by its triangle with the smallest
-// corners, so it does not depend on how CGAL stored the triangles.
+// one Voronoi vertex so no zero-length face is made. Each merged set's vertex is placed by its
+// triangle with the smallest corners, so it does not depend on how CGAL stored the triangles,
+// and the set is named by its lowest triangle index. The edges are tested in threads, from
+// both sides; a pair of triangles (the two halves of a lattice square, nearly every set) is
+// merged there too, and only larger sets are merged serially.
 void Builder::merge_degenerate_vertices() {
   const auto n_triangles = static_cast<long>(tri_.size());
   const auto n_cells = static_cast<int>(mesh_->n_cells);
-  degenerate_edge_.assign(3 * n_triangles, 0);
-  bool any = false;
-#pragma omp parallel for schedule(guided) reduction(|| : any)
-  for (long t = 0; t < n_triangles; ++t) {
-    for (int i = 0; i < 3; ++i) {
-      const int g = tri_.neighbour[3 * t + i];
-      if (g < t) continue;  // beyond the frame, or tested from the other side
-      const int va = tri_.corner[3 * t + previous_corner(i)], vb = tri_.corner[3 * t + next_corner(i)];
-      if (va < 0 || vb < 0) continue;                // the frame
-      if (va >= n_cells && vb >= n_cells) continue;  // between two ghosts: no face of a real cell
-      const double ex = points_->x[va] - points_->x[vb], ey = points_->y[va] - points_->y[vb];
-      const double dx = tri_.centre_x[t] - tri_.centre_x[g];
-      const double dy = tri_.centre_y[t] - tri_.centre_y[g];
-      if (dx * dx + dy * dy < kDegenerateEdgeFraction * kDegenerateEdgeFraction * (ex * ex + ey * ey)) {
-        degenerate_edge_[3 * t + i] = 1;
-        any = true;
-      }
-    }
-  }
+  degenerate_edge_.resize(3 * n_triangles);
+  degenerate_count_.resize(n_triangles);
   root_.resize(n_triangles);
   representative_.resize(n_triangles);
   owner_.resize(n_triangles);
-  std::iota(root_.begin(), root_.end(), 0);
-  std::iota(representative_.begin(), representative_.end(), 0);
   // A real point's own triangles have it (or a lower real point) first.
   const auto lowest_real = [&](long t) {
     const int c = tri_.corner[3 * t];
     return c >= 0 && c < n_cells ? c : n_cells;
   };
-#pragma omp parallel for schedule(guided)
-  for (long t = 0; t < n_triangles; ++t) owner_[t] = lowest_real(t);
-  if (!any) return;
-  merged_.reset(static_cast<int>(n_triangles));
-  for (long e = 0; e < 3 * n_triangles; ++e)
-    if (degenerate_edge_[e]) merged_.unite(static_cast<int>(e / 3), tri_.neighbour[e]);
   const auto corners = [&](long t) {
     const int* c = &tri_.corner[3 * t];
     return std::make_tuple(c[0], c[1], c[2]);
   };
+  const auto partner = [&](long t) {
+    for (int i = 0; i < 3; ++i)
+      if (degenerate_edge_[3 * t + i]) return static_cast<long>(tri_.neighbour[3 * t + i]);
+    return t;
+  };
+  bool any_larger_set = false;
+#pragma omp parallel for schedule(guided) reduction(|| : any_larger_set)
   for (long t = 0; t < n_triangles; ++t) {
-    const int root = merged_.find(static_cast<int>(t));
+    int count = 0;
+    for (int i = 0; i < 3; ++i) {
+      std::uint8_t degenerate = 0;
+      const int g = tri_.neighbour[3 * t + i];
+      const int va = tri_.corner[3 * t + previous_corner(i)], vb = tri_.corner[3 * t + next_corner(i)];
+      // Not beyond the frame, not on the frame, not between two ghosts (no face of a real cell).
+      if (g >= 0 && va >= 0 && vb >= 0 && !(va >= n_cells && vb >= n_cells)) {
+        const double ex = points_->x[va] - points_->x[vb], ey = points_->y[va] - points_->y[vb];
+        const double dx = tri_.centre_x[t] - tri_.centre_x[g];
+        const double dy = tri_.centre_y[t] - tri_.centre_y[g];
+        degenerate = dx * dx + dy * dy <
+                     kDegenerateEdgeFraction * kDegenerateEdgeFraction * (ex * ex + ey * ey);
+      }
+      degenerate_edge_[3 * t + i] = degenerate;
+      count += degenerate;
+    }
+    degenerate_count_[t] = static_cast<std::uint8_t>(count);
+    any_larger_set = any_larger_set || count > 1;
+  }
+#pragma omp parallel for schedule(guided)
+  for (long t = 0; t < n_triangles; ++t) {
+    long root = t;
+    representative_[t] = static_cast<int>(t);
+    owner_[t] = lowest_real(t);
+    if (degenerate_count_[t] == 1) {
+      const long g = partner(t);
+      if (degenerate_count_[g] == 1) {  // a pair: named by its lower triangle, which sets it
+        root = std::min(t, g);
+        if (root == t) {
+          representative_[t] = static_cast<int>(corners(g) < corners(t) ? g : t);
+          owner_[t] = std::min(lowest_real(t), lowest_real(g));
+        }
+      }
+    }
+    root_[t] = static_cast<int>(root);
+  }
+  if (!any_larger_set) return;
+  // The larger sets: every triangle with two degenerate edges or more, and its partners.
+  in_larger_set_.clear();
+  for (long t = 0; t < n_triangles; ++t)
+    if (degenerate_count_[t] > 1 || (degenerate_count_[t] == 1 && degenerate_count_[partner(t)] > 1))
+      in_larger_set_.push_back(static_cast<int>(t));
+  merged_.parent.resize(n_triangles);
+  for (const int t : in_larger_set_) merged_.parent[t] = t;
+  for (const int t : in_larger_set_)
+    for (int i = 0; i < 3; ++i)
+      if (degenerate_edge_[3 * t + i]) merged_.unite(t, tri_.neighbour[3 * t + i]);
+  for (const int t : in_larger_set_) {  // ascending: a root comes before the rest of its set
+    const int root = merged_.find(t);
     root_[t] = root;
-    if (corners(t) < corners(representative_[root])) representative_[root] = static_cast<int>(t);
+    if (root == t) continue;
+    if (corners(t) < corners(representative_[root])) representative_[root] = t;
     owner_[root] = std::min(owner_[root], lowest_real(t));
   }
 }
