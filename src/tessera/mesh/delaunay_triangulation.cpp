@@ -55,6 +55,7 @@ struct DelaunayTriangulation::State {
   double frame[4] = {0.0, 0.0, 0.0, 0.0};
   std::vector<VertexHandle> handle;
   std::vector<FaceHandle> triangles;  // the finite triangles, in the order of out's arrays
+  std::vector<FaceHandle> found;             // CGAL's finite faces in its own order
   std::vector<int> triangle_key, key_start;  // numbering the triangles by their lowest point
   bool same_faces = false;  // the last repair left the finite faces as they were (only flips)
   std::vector<double> last_x, last_y;  // the points' positions
@@ -307,26 +308,27 @@ void DelaunayTriangulation::State::copy_out(const PointPositions& points, Triang
   } else {
     // Numbered by their lowest point (a counting sort; frame points count as the highest), so
     // the triangles around consecutive particles are near each other in memory.
+    found.clear();
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) found.push_back(f);
+    const auto n_found = static_cast<long>(found.size());
     const int n_keys = static_cast<int>(n_points) + 1;
-    triangle_key.clear();
-    key_start.assign(n_keys + 1, 0);
-    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    triangle_key.resize(n_found);
+#pragma omp parallel for schedule(guided)
+    for (long t = 0; t < n_found; ++t) {
       int key = n_keys - 1;
       for (int j = 0; j < 3; ++j) {
-        const int i = f->vertex(j)->info();
+        const int i = found[t]->vertex(j)->info();
         if (i >= 0) key = std::min(key, i);
       }
-      triangle_key.push_back(key);
-      ++key_start[key + 1];
+      triangle_key[t] = key;
     }
+    key_start.assign(n_keys + 1, 0);
+    for (long t = 0; t < n_found; ++t) ++key_start[triangle_key[t] + 1];
     for (int k = 0; k < n_keys; ++k) key_start[k + 1] += key_start[k];
-    triangles.resize(triangle_key.size());
-    std::size_t t = 0;
-    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f, ++t) {
-      const int index = key_start[triangle_key[t]]++;
-      f->info() = index;
-      triangles[index] = f;
-    }
+    triangles.resize(n_found);
+    for (long t = 0; t < n_found; ++t) triangles[key_start[triangle_key[t]]++] = found[t];
+#pragma omp parallel for schedule(guided)
+    for (long t = 0; t < n_found; ++t) triangles[t]->info() = static_cast<int>(t);
     const auto n_triangles = static_cast<long>(triangles.size());
     out.corner.resize(3 * n_triangles);
     out.neighbour.resize(3 * n_triangles);
