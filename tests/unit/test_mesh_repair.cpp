@@ -86,6 +86,18 @@ TEST(MeshRepair, ExactSquareLatticeWithPartOfItMovingGivesTheFreshMesh) {
                true);
 }
 
+TEST(MeshRepair, ExactSquareLatticeCompressedAlongAnAxisGivesTheFreshMesh) {
+  // Part of the lattice compressed in x, more each round (a planar shock's lattice): its squares
+  // become rectangles, still exactly co-circular, whose edges the repair does not test again
+  // (DelaunayTriangulation: the same corners of an axis-aligned rectangle as before).
+  check_repair(jittered_lattice(kBox, 50, 40, 0.0, 0), kBox,
+               [](Particles& p, int round) {
+                 for (std::size_t i = 0; i < p.size(); ++i)
+                   if (p.x[i] > 0.6) p.x[i] = 0.6 + (p.x[i] - 0.6) * (1.0 - 0.02 * (round + 1));
+               },
+               true);
+}
+
 TEST(MeshRepair, TrianglesTurnedOverByTheMotionAreHandledOneByOne) {
   // Random nudges of 8 % of the spacing turn some of the jittered lattice's thin triangles over.
   check_repair(jittered_lattice(kBox, 50, 40, 0.25, 5), kBox,

@@ -80,6 +80,8 @@ struct DelaunayTriangulation::State {
               std::span<const long> new_ghost_keys, const TriangleArrays& last);
   bool restore_delaunay(const TriangleArrays& last);
   Point position(int last_index) const;
+  Point last_position(int last_index) const;
+  bool same_rectangle(const int corners[4]) const;
   void copy_out(const PointPositions& points, TriangleArrays& out);
   void copy_triangle(long t, TriangleArrays& out) const;
 };
@@ -228,8 +230,13 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
       if (g < t) continue;  // beyond the frame, or tested from the other side
       const int* d = &last.corner[3 * g];
       const int across = last.neighbour[3 * g] == t ? d[0] : last.neighbour[3 * g + 1] == t ? d[1] : d[2];
-      // Four points where they were: the edge was Delaunay and still is.
+      // Four points where they were: the edge was Delaunay and still is. So it is when they are
+      // the corners of the same axis-aligned rectangle as before (a square lattice compressed
+      // along an axis): exactly co-circular, where CGAL's exact arithmetic would be needed to
+      // find the determinant zero and its symbolic perturbation would decide as before.
       if (!(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2]) || moved_point(across))) continue;
+      const int corners[4] = {c[0], c[1], c[2], across};
+      if (same_rectangle(corners)) continue;
       if (dt.side_of_oriented_circle(position(c[0]), position(c[1]),
                                      position(c[2]), position(across),
                                      true) == CGAL::ON_POSITIVE_SIDE)
@@ -270,6 +277,46 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
     }
   }
   return true;
+}
+
+// Where point `last_index` of the last triangulation was (a frame point: where it always is).
+Point DelaunayTriangulation::State::last_position(int last_index) const {
+  if (last_index < 0) return position(last_index);
+  return Point(last_x[last_index], last_y[last_index]);
+}
+
+// Whether four points are the corners of an axis-aligned rectangle now and were before, each
+// at the same corner (lowest or highest x, lowest or highest y). The in-circle determinant of
+// such points is exactly zero both times, and the symbolic perturbation that decides for
+// co-circular points (CGAL's) depends only on their lexicographic order and the orientations
+// of their triples, which the same corners keep.
+bool DelaunayTriangulation::State::same_rectangle(const int corners[4]) const {
+  // Which corner of an axis-aligned rectangle each point is (bit 0: highest x, bit 1: highest
+  // y), or false when the four are not the corners of one.
+  const auto corner_roles = [](const Point p[4], int roles[4]) {
+    const double x0 = p[0].x(), y0 = p[0].y();
+    int same_x = 0, same_y = 0;
+    double x1 = x0, y1 = y0;
+    for (int k = 0; k < 4; ++k) {
+      if (p[k].x() == x0) ++same_x; else x1 = p[k].x();
+      if (p[k].y() == y0) ++same_y; else y1 = p[k].y();
+    }
+    if (same_x != 2 || same_y != 2) return false;
+    for (int k = 0; k < 4; ++k) {
+      if (p[k].x() != x0 && p[k].x() != x1) return false;
+      if (p[k].y() != y0 && p[k].y() != y1) return false;
+      roles[k] = (p[k].x() == std::max(x0, x1) ? 1 : 0) + (p[k].y() == std::max(y0, y1) ? 2 : 0);
+    }
+    return true;
+  };
+  Point now_points[4], last_points[4];
+  for (int k = 0; k < 4; ++k) {
+    now_points[k] = position(corners[k]);
+    last_points[k] = last_position(corners[k]);
+  }
+  int now_roles[4], last_roles[4];
+  if (!corner_roles(now_points, now_roles) || !corner_roles(last_points, last_roles)) return false;
+  return std::equal(now_roles, now_roles + 4, last_roles);
 }
 
 // Where point `last_index` of the last triangulation is now (a frame point; a ghost that is
