@@ -60,27 +60,31 @@ StableStep cfl_timestep(const Mesh& mesh, const Coordinates& coordinates,
       }
     }
   };
-  Smallest material, void_cells;
+  // The smallest crossing time over the cells that are (or are not) kinematic void.
+  const auto smallest = [&](bool kinematic_void) {
+    Smallest all;
 #pragma omp parallel
-  {
-    Smallest my_material, my_void;
-#pragma omp for schedule(guided) nowait
-    for (long c = 0; c < n; ++c) {
-      const double t = cell_crossing_time(mesh, coordinates, particles, signal_speed, c, void_has_step);
-      if (!void_has_step && particles.is_void[c])
-        my_void.take(t, c);
-      else
-        my_material.take(t, c);
-    }
-#pragma omp critical(tessera_cfl_timestep)
     {
-      if (my_material.cell >= 0) material.take(my_material.time, my_material.cell);
-      if (my_void.cell >= 0) void_cells.take(my_void.time, my_void.cell);
+      Smallest mine;
+#pragma omp for schedule(guided) nowait
+      for (long c = 0; c < n; ++c) {
+        if ((!void_has_step && particles.is_void[c]) != kinematic_void) continue;
+        mine.take(cell_crossing_time(mesh, coordinates, particles, signal_speed, c, void_has_step), c);
+      }
+#pragma omp critical(tessera_cfl_timestep)
+      if (mine.cell >= 0) all.take(mine.time, mine.cell);
     }
-  }
-  // The kinematic void sets the step only when there is no material to set it.
+    return all;
+  };
+  // The kinematic void sets the step only when there is no material to set it: its cells are
+  // looked at only then.
+  const Smallest material = smallest(false);
   const bool material_sets_it = material.cell >= 0 && !std::isinf(material.time);
-  const Smallest& limit = material_sets_it || void_cells.cell < 0 ? material : void_cells;
+  Smallest limit = material;
+  if (!material_sets_it) {
+    const Smallest void_cells = smallest(true);
+    if (void_cells.cell >= 0) limit = void_cells;
+  }
   return StableStep{cfl * limit.time, static_cast<std::size_t>(std::max(limit.cell, 0L))};
 }
 
