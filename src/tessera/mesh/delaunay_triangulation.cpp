@@ -344,7 +344,8 @@ void DelaunayTriangulation::State::copy_triangle(long t, TriangleArrays& out) co
   }
 }
 
-// One serial pass numbers CGAL's finite triangles, and the copy into flat arrays runs in threads
+// CGAL's finite triangles are numbered (collected in one serial pass, sorted by a counting
+// sort whose keys and renumbering run in threads) and copied into flat arrays in threads
 // (reading the triangulation only). After a repair that only flipped edges the triangles keep
 // their numbers, and only the flipped ones and their neighbours are copied again. The
 // circumcentres are computed from the flat arrays.
@@ -376,11 +377,10 @@ void DelaunayTriangulation::State::copy_out(const PointPositions& points, Triang
     for (long t = 0; t < n_found; ++t) triangles[key_start[triangle_key[t]]++] = found[t];
 #pragma omp parallel for schedule(guided)
     for (long t = 0; t < n_found; ++t) triangles[t]->info() = static_cast<int>(t);
-    const auto n_triangles = static_cast<long>(triangles.size());
-    out.corner.resize(3 * n_triangles);
-    out.neighbour.resize(3 * n_triangles);
+    out.corner.resize(3 * n_found);
+    out.neighbour.resize(3 * n_found);
 #pragma omp parallel for schedule(guided)
-    for (long i = 0; i < n_triangles; ++i) copy_triangle(i, out);
+    for (long t = 0; t < n_found; ++t) copy_triangle(t, out);
   }
   same_faces = false;
   const auto n_triangles = static_cast<long>(triangles.size());
