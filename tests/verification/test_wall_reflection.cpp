@@ -36,27 +36,72 @@ WallShock exact_wall_shock(double u0, double rho1, double p1) {
   return {speed, rho1 * (u0 + speed) / speed};
 }
 
-// Gas of the given state at rest or moving at u along x, on a square lattice filling the box
-// [0, width] x [0, height].
-Particles square_lattice(double width, double height, double density, double pressure,
-                         double gamma, double u) {
+// The lattice the tube is filled with. A hexagonal lattice's rows run either along the tube
+// (across the wall struck at x = 0) or across it (parallel to that wall): its rows are not
+// mirrored by a wall either way (docs/method.md, "Particle motion").
+enum class Lattice { square, hexagonal_rows_along_flow, hexagonal_rows_along_wall };
+
+const char* lattice_name(Lattice lattice) {
+  switch (lattice) {
+    case Lattice::square: return "square";
+    case Lattice::hexagonal_rows_along_flow: return "hexagonal_rows_along_flow";
+    case Lattice::hexagonal_rows_along_wall: return "hexagonal_rows_along_wall";
+  }
+  return "";
+}
+
+// The tube's height: four lattice steps on the square lattice (the flow is 1-D); 20 steps on a
+// hexagonal one (20 rows along the flow, so that both side walls are half a row from the
+// lattice), whose wall cells are not alike along the wall.
+double tube_height(Lattice lattice) {
+  switch (lattice) {
+    case Lattice::square: return 4 * kSpacing;
+    case Lattice::hexagonal_rows_along_flow: return 20 * 0.5 * std::sqrt(3.0) * kSpacing;
+    case Lattice::hexagonal_rows_along_wall: return 20 * kSpacing;
+  }
+  return 0.0;
+}
+
+// Gas of the given state moving at u along x on the lattice, filling the box [0, width] x
+// [0, height]; points within a quarter step of the box's far sides are left out. The mass is
+// set against the first mesh by the Simulation.
+Particles tube_lattice(Lattice lattice, double width, double height, double density,
+                       double pressure, double gamma, double u) {
   Particles p;
-  const int nx = static_cast<int>(std::lround(width / kSpacing));
-  const int ny = static_cast<int>(std::lround(height / kSpacing));
   const double e = pressure / ((gamma - 1.0) * density);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      p.add((i + 0.5) * kSpacing, (j + 0.5) * kSpacing, u, 0.0, density * kSpacing * kSpacing,
-            density, e, 0, false);
+  const double row = 0.5 * std::sqrt(3.0) * kSpacing;
+  const auto add = [&](double x, double y) {
+    if (x < width - 0.25 * kSpacing && y < height)
+      p.add(x, y, u, 0.0, density * kSpacing * kSpacing, density, e, 0, false);
+  };
+  if (lattice == Lattice::square) {
+    const int nx = static_cast<int>(std::lround(width / kSpacing));
+    const int ny = static_cast<int>(std::lround(height / kSpacing));
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) add((i + 0.5) * kSpacing, (j + 0.5) * kSpacing);
+  } else if (lattice == Lattice::hexagonal_rows_along_flow) {
+    for (int j = 0; (j + 0.5) * row < height; ++j)
+      for (int i = 0; (i + 0.5) * kSpacing < width; ++i)
+        add((i + 0.5 + 0.5 * (j % 2)) * kSpacing, (j + 0.5) * row);
+  } else {
+    for (int i = 0; (i + 0.5) * row < width; ++i)
+      for (int j = 0; (j + 0.5) * kSpacing < height; ++j)
+        add((i + 0.5) * row, (j + 0.5 + 0.5 * (i % 2)) * kSpacing);
+  }
   return p;
 }
 
-class WallReflection : public ::testing::TestWithParam<double> {};
+// Square lattice filling [0, width] x [0, height] (Noh's problem).
+Particles square_lattice(double width, double height, double density, double pressure,
+                         double gamma, double u) {
+  return tube_lattice(Lattice::square, width, height, density, pressure, gamma, u);
+}
 
-TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
-  const double u0 = GetParam();
+// Runs the gas into the wall x = 0 until the reflected shock has crossed 60 % of the tube, and
+// checks that every particle stays inside and the density follows the exact solution.
+void expect_exact_wall_reflection(double u0, Lattice lattice) {
   const double rho1 = 1.0, p1 = 0.4;
-  const double length = 0.25, height = 4 * kSpacing;
+  const double length = 0.25, height = tube_height(lattice);
   const WallShock exact = exact_wall_shock(u0, rho1, p1);
   const double end_time = 0.6 * length / exact.speed;  // the shock has crossed 60 % of the tube
   MaterialTable materials{fluid_material("gas", std::make_shared<IdealGas>(kGamma))};
@@ -75,8 +120,13 @@ TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
   inflow.density = rho1;
   inflow.internal_energy = p1 / ((kGamma - 1.0) * rho1);
   run.inflow.push_back(inflow);
-  Simulation sim(Domain{0.0, length, 0.0, height}, materials,
-                 square_lattice(length, height, rho1, p1, kGamma, -u0), run);
+  Domain tube{0.0, length, 0.0, height};
+  if (lattice != Lattice::square) {  // the hexagonal lattice continues across a periodic seam
+    tube.boundary[static_cast<int>(Side::y_min)] = BoundaryKind::periodic;
+    tube.boundary[static_cast<int>(Side::y_max)] = BoundaryKind::periodic;
+  }
+  Simulation sim(tube, materials, tube_lattice(lattice, length, height, rho1, p1, kGamma, -u0),
+                 run);
   while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
   const Particles& q = sim.particles();
   // Density L1 over the tube, relative to the jump; every particle inside the box.
@@ -94,17 +144,50 @@ TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
   double wall_density = 0.0;
   for (std::size_t i = 0; i < q.size(); ++i)
     if (q.x[i] < 0.5 * kSpacing) wall_density = std::max(wall_density, q.density[i]);
-  RecordProperty("mach", std::to_string(u0 / std::sqrt(kGamma * p1 / rho1)));
-  RecordProperty("density_l1_over_jump", std::to_string(l1));
-  RecordProperty("wall_cell_density_over_exact", std::to_string(wall_density / exact.density));
-  std::printf("wall reflection u0 = %g (Mach %.1f): %zu steps, L1(rho)/jump = %.4f, wall cell "
-              "density %.3f of exact\n",
-              u0, u0 / std::sqrt(kGamma * p1 / rho1), static_cast<std::size_t>(sim.step_count()),
-              l1, wall_density / exact.density);
+  ::testing::Test::RecordProperty("mach", std::to_string(u0 / std::sqrt(kGamma * p1 / rho1)));
+  ::testing::Test::RecordProperty("density_l1_over_jump", std::to_string(l1));
+  ::testing::Test::RecordProperty("wall_cell_density_over_exact",
+                                  std::to_string(wall_density / exact.density));
+  std::printf("wall reflection on the %s lattice, u0 = %g (Mach %.1f): %zu steps, L1(rho)/jump "
+              "= %.4f, wall cell density %.3f of exact\n",
+              lattice_name(lattice), u0, u0 / std::sqrt(kGamma * p1 / rho1),
+              static_cast<std::size_t>(sim.step_count()), l1, wall_density / exact.density);
   EXPECT_LE(l1, u0 >= 100.0 ? 0.05 : 0.02);
 }
 
+class WallReflection : public ::testing::TestWithParam<double> {};
+
+TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
+  expect_exact_wall_reflection(GetParam(), Lattice::square);
+}
+
 INSTANTIATE_TEST_SUITE_P(Mach1p3To130, WallReflection, ::testing::Values(1.5, 2.0, 5.0, 20.0, 100.0));
+
+// The hexagonal lattice with its rows along the flow, at Mach 27 and 130, between periodic
+// sides (so that the lattice continues across them). It used to stop within the first 1-2 % of
+// the run: a particle overtook the wall cell's and both were squeezed onto the wall until a face
+// turned over. Not covered, and known to be short of this (docs/method.md, "Particle motion"):
+// rows parallel to the wall (the run ends, with the density L1 11-13 % of the jump) and corners
+// where the struck wall meets a side wall (a wall particle is squeezed onto the side wall).
+struct HexagonalCase {
+  double u0;
+  Lattice lattice;
+};
+
+class HexagonalWallReflection : public ::testing::TestWithParam<HexagonalCase> {};
+
+TEST_P(HexagonalWallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
+  expect_exact_wall_reflection(GetParam().u0, GetParam().lattice);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mach27And130, HexagonalWallReflection,
+    ::testing::Values(HexagonalCase{20.0, Lattice::hexagonal_rows_along_flow},
+                      HexagonalCase{100.0, Lattice::hexagonal_rows_along_flow}),
+    [](const auto& info) {
+      return std::string(lattice_name(info.param.lattice)) + "_u" +
+             std::to_string(static_cast<int>(info.param.u0));
+    });
 
 // Noh's problem in the quarter plane: cold gas (gamma = 5/3) streaming radially inward at unit
 // speed. The shock moves out at t/3; behind it rho = 16 and the gas is at rest; ahead of it the

@@ -1,12 +1,30 @@
 #include "tessera/solver/particle_motion.hpp"
 
+#include <cmath>
+
 namespace tessera {
+
+namespace {
+
+// How close to a reflective side (in cell sizes 2V/P) a generator follows its cell's centroid
+// normal to that side. One cell (the cells touching the wall) keeps a square lattice's first
+// column out of the wall; a hexagonal lattice struck at Mach 27 along its rows needs the next
+// cell too, whose particle otherwise overtakes the first one against the wall; three sizes
+// reach it and stay clear of the second row of a channel's side walls once a shock along the
+// channel has thinned the cells (docs/method.md, "Particle motion").
+constexpr double kWallBand = 3.0;
+
+// For any polygon P >= 2 sqrt(pi V), so its size 2V/P is at most sqrt(V / pi).
+constexpr double kSizeOverRootArea = 0.5641895835477563;
+
+}  // namespace
 
 void generator_velocity(const Mesh& mesh, const PointPositions& points,
                         const std::vector<double>& face_velocity_left,
                         const std::vector<double>& face_velocity_right,
                         const std::vector<double>& cell_u, const std::vector<double>& cell_v,
-                        std::vector<double>& velocity_x, std::vector<double>& velocity_y) {
+                        const Domain& domain, std::vector<double>& velocity_x,
+                        std::vector<double>& velocity_y) {
   const auto n = static_cast<long>(mesh.n_cells);
   velocity_x.resize(n);
   velocity_y.resize(n);
@@ -27,9 +45,17 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
       x_wall = x_wall || side == Side::x_min || side == Side::x_max;
       y_wall = y_wall || side == Side::y_min || side == Side::y_max;
     }
+    // Or its generator lies within kWallBand cell sizes of a reflective side.
+    const double xp = points.x[c], yp = points.y[c];
+    const auto near = [&](Side side, double distance) {
+      if (domain.kind(side) != BoundaryKind::wall) return false;
+      const double band = kWallBand * kSizeOverRootArea * std::sqrt(mesh.cell_area[c]);
+      return distance < band && distance < kWallBand * cell_size(mesh, static_cast<std::size_t>(c));
+    };
+    x_wall = x_wall || near(Side::x_min, xp - domain.x_min) || near(Side::x_max, domain.x_max - xp);
+    y_wall = y_wall || near(Side::y_min, yp - domain.y_min) || near(Side::y_max, domain.y_max - yp);
     if (!x_wall && !y_wall) continue;
     // The centroid of the polygon, from triangles about the particle.
-    const double xp = points.x[c], yp = points.y[c];
     double twice_area = 0.0, cx = 0.0, cy = 0.0;
     for (int k = begin; k < end; ++k) {
       const int f = mesh.cell_faces[k];

@@ -2,14 +2,16 @@
 // How the particles (the mesh generators) move (docs/method.md, "Particle motion").
 #include <vector>
 
+#include "tessera/core/domain.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
 
 namespace tessera {
 
 // The velocity at level n with which each particle enters eq. (45): its cell's own velocity
-// (u, v), except normal to a reflective wall or inflow aperture that the cell touches, where
-// it is the velocity of the cell's centroid implied by the normal velocities of its faces. A
+// (u, v), except normal to a reflective wall or inflow aperture that the cell touches, or to a
+// reflective side of the domain its generator lies within three cell sizes of, where it is the
+// velocity of the cell's centroid implied by the normal velocities of its faces. A
 // face of length S_k moving along its outward normal at w_k sweeps area w_k S_k about its
 // midpoint x_k, so d(V x_c)/dt = sum_k w_k S_k x_k and, with dV/dt = sum_k w_k S_k,
 //   dx_c/dt = (1/V) sum_k w_k S_k (x_k - x_c),
@@ -19,6 +21,7 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
                         const std::vector<double>& face_velocity_left,
                         const std::vector<double>& face_velocity_right,
                         const std::vector<double>& cell_u, const std::vector<double>& cell_v,
-                        std::vector<double>& velocity_x, std::vector<double>& velocity_y);
+                        const Domain& domain, std::vector<double>& velocity_x,
+                        std::vector<double>& velocity_y);
 
 }  // namespace tessera

@@ -209,7 +209,7 @@ double Simulation::step(double max_dt) {
                                        hydro_.face_pressure(), hydro_.face_velocity());
     clock.lap(timings_.hydro);
     generator_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
-                       old_u_, old_v_, face_u_, face_v_);
+                       old_u_, old_v_, domain_, face_u_, face_v_);
     clock.lap(timings_.motion);
     if (any_strength_) {
       deviatoric_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_,
