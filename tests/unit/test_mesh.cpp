@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <string>
 #include <utility>
 
 #include "tessera/mesh/geometry.hpp"
@@ -191,7 +192,32 @@ TEST(VoronoiMesh, ParticleOutsideTheDomainIsAnError) {
   p.x[7] = 1.5;
   Mesh m;
   PointPositions pts;
-  EXPECT_THROW(build_voronoi_mesh(p, d, m, pts), std::runtime_error);
+  try {
+    build_voronoi_mesh(p, d, m, pts);
+    ADD_FAILURE() << "a particle outside the domain was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the domain"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("crossed a wall in one step"), std::string::npos);
+  }
+}
+
+// A particle on a wall got there by being pressed against it step after step (a step covers at
+// most half the distance to a wall), not by crossing it: the report says so and names the wall.
+TEST(VoronoiMesh, ParticleSqueezedOntoAWallIsNamedAsSuch) {
+  const Domain d{0.0, 1.0, 0.0, 1.0};
+  Particles p = random_points(d, 50, 1);
+  p.x[7] = 0.0;
+  Mesh m;
+  PointPositions pts;
+  try {
+    build_voronoi_mesh(p, d, m, pts);
+    ADD_FAILURE() << "a particle on the wall was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("particle 7"), std::string::npos) << what;
+    EXPECT_NE(what.find("on the wall x_min"), std::string::npos) << what;
+    EXPECT_NE(what.find("squeezed onto the wall"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
