@@ -154,8 +154,9 @@ namespace {
 // A particle squeezed against a wall never crosses it (solver/simulation.cpp, move_particles):
 // cold gas streaming at 5 m/s into the wall x = 0, one particle of the first column a ten-
 // thousandth of the spacing from the wall. Its cell's centroid moves toward the wall at about
-// half the stream's speed, a hundred times its distance in one step; it covers at most half of
-// that distance a step instead, and the run goes on (the mesh would have no cell for it).
+// half the stream's speed, a hundred times its distance in one step. It is already nearer the
+// wall than its standoff (5 % of its size), so it comes no nearer, and the run goes on (the mesh
+// would have no cell for it).
 TEST(Simulation, AParticleSqueezedAgainstAWallNeverCrossesIt) {
   const double gamma = 1.4;
   Particles p = jittered_gas(10, 0.0, 1.0, 1e-3, gamma, 1);
@@ -168,7 +169,7 @@ TEST(Simulation, AParticleSqueezedAgainstAWallNeverCrossesIt) {
     sim.step(1e30);
     for (std::size_t i = 0; i < sim.particles().size(); ++i) ASSERT_GT(sim.particles().x[i], 0.0) << i;
   }
-  EXPECT_LT(sim.particles().x[30], 1e-5);
+  EXPECT_LE(sim.particles().x[30], 1e-5);
 }
 
 }  // namespace

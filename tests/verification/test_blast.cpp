@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -153,13 +154,17 @@ TEST(BlastVerification, SedovShockRadiusIsotropyAndEnergy) {
 }
 
 // The blast of examples/blast.toml (the `make demo` run before the impact): a 10:1 blast in a
-// closed box of air meets a heavy gas cylinder. It has to reach its end time (it once stopped at 0.042 s with the blast at
-// 100:1: docs/method.md, "Known limits"), with mass exact and total energy to round-off in the
-// closed box, and the cylinder compressed by the blast's shock beyond its initial 5 kg/m^3.
+// closed box of air meets a heavy gas cylinder. It has to reach its end time, with mass exact
+// and total energy to round-off in the closed box, and the cylinder compressed by the blast's
+// shock beyond its initial 5 kg/m^3; so has the same blast at 100:1, which stopped at 0.042 s
+// with a particle squeezed onto the bottom wall until the wall standoff (docs/method.md,
+// "Particle motion").
 // Runs an example deck to its end time and checks that it got there with mass exact and total
 // energy to round-off; returns the simulation and its initial totals.
-std::pair<Simulation, Totals> run_example_to_its_end(const char* deck) {
-  const Problem problem = load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / deck);
+std::pair<Simulation, Totals> run_example_to_its_end(
+    const char* deck, const std::vector<std::string>& overrides = {}) {
+  const Problem problem =
+      load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / deck, overrides);
   const double end_time = problem.run.end_time;
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   const Totals start = compute_totals(sim.particles());
@@ -173,6 +178,15 @@ std::pair<Simulation, Totals> run_example_to_its_end(const char* deck) {
 
 TEST(ExampleBlast, RunsToItsEndTimeConservingMassAndEnergy) {
   const auto [sim, start] = run_example_to_its_end("blast.toml");
+  const Particles& p = sim.particles();
+  double densest_heavy_gas = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.material[i] == 1) densest_heavy_gas = std::max(densest_heavy_gas, p.density[i]);
+  EXPECT_GT(densest_heavy_gas, 6.0);
+}
+
+TEST(ExampleBlast, AHundredToOneBlastRunsToItsEndTimeConservingMassAndEnergy) {
+  const auto [sim, start] = run_example_to_its_end("blast.toml", {"region[2].pressure=100.0"});
   const Particles& p = sim.particles();
   double densest_heavy_gas = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -99,7 +99,7 @@ Particles square_lattice(double width, double height, double density, double pre
 
 // Runs the gas into the wall x = 0 until the reflected shock has crossed 60 % of the tube, and
 // checks that every particle stays inside and the density follows the exact solution.
-void expect_exact_wall_reflection(double u0, Lattice lattice) {
+void expect_exact_wall_reflection(double u0, Lattice lattice, bool periodic_sides = false) {
   const double rho1 = 1.0, p1 = 0.4;
   const double length = 0.25, height = tube_height(lattice);
   const WallShock exact = exact_wall_shock(u0, rho1, p1);
@@ -121,7 +121,7 @@ void expect_exact_wall_reflection(double u0, Lattice lattice) {
   inflow.internal_energy = p1 / ((kGamma - 1.0) * rho1);
   run.inflow.push_back(inflow);
   Domain tube{0.0, length, 0.0, height};
-  if (lattice != Lattice::square) {  // the hexagonal lattice continues across a periodic seam
+  if (periodic_sides) {
     tube.boundary[static_cast<int>(Side::y_min)] = BoundaryKind::periodic;
     tube.boundary[static_cast<int>(Side::y_max)] = BoundaryKind::periodic;
   }
@@ -163,29 +163,33 @@ TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
 
 INSTANTIATE_TEST_SUITE_P(Mach1p3To130, WallReflection, ::testing::Values(1.5, 2.0, 5.0, 20.0, 100.0));
 
-// The hexagonal lattice with its rows along the flow, at Mach 27 and 130, between periodic
-// sides (so that the lattice continues across them). It used to stop within the first 1-2 % of
-// the run: a particle overtook the wall cell's and both were squeezed onto the wall until a face
-// turned over. Not covered, and known to be short of this (docs/method.md, "Particle motion"):
-// rows parallel to the wall (the run ends, with the density L1 11-13 % of the jump) and corners
-// where the struck wall meets a side wall (a wall particle is squeezed onto the side wall).
+// The hexagonal lattice with its rows along the flow, at Mach 27 and 130, between side walls
+// (and at Mach 130 between periodic sides, where the lattice continues across them: no
+// corners). It used to stop within the first 1-2 % of the run: a particle overtook the wall
+// cell's and both were squeezed onto the wall until a face turned over (docs/method.md,
+// "Particle motion"). Not covered, and known to be short of this: rows parallel to the struck
+// wall, which the compression turns into a disordered glass (Mach 27 ends with the density L1
+// at 10 % of the jump; Mach 130 stops at 80 % of its time).
 struct HexagonalCase {
   double u0;
   Lattice lattice;
+  bool periodic_sides;
 };
 
 class HexagonalWallReflection : public ::testing::TestWithParam<HexagonalCase> {};
 
 TEST_P(HexagonalWallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
-  expect_exact_wall_reflection(GetParam().u0, GetParam().lattice);
+  expect_exact_wall_reflection(GetParam().u0, GetParam().lattice, GetParam().periodic_sides);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Mach27And130, HexagonalWallReflection,
-    ::testing::Values(HexagonalCase{20.0, Lattice::hexagonal_rows_along_flow},
-                      HexagonalCase{100.0, Lattice::hexagonal_rows_along_flow}),
+    ::testing::Values(HexagonalCase{20.0, Lattice::hexagonal_rows_along_flow, false},
+                      HexagonalCase{100.0, Lattice::hexagonal_rows_along_flow, false},
+                      HexagonalCase{100.0, Lattice::hexagonal_rows_along_flow, true}),
     [](const auto& info) {
-      return std::string(lattice_name(info.param.lattice)) + "_u" +
+      return std::string(lattice_name(info.param.lattice)) +
+             (info.param.periodic_sides ? "_periodic_sides" : "_walled") + "_u" +
              std::to_string(static_cast<int>(info.param.u0));
     });
 

@@ -28,6 +28,12 @@ bool has_void(const Particles& particles, const std::vector<InflowSpec>& inflow)
 // The most a kinematic void particle moves in one step, as a fraction of its cell's size.
 constexpr double kVoidStepFraction = 0.5;
 
+// The nearest a material particle comes to a wall, as a fraction of its own size sqrt(m / rho).
+// A uniform compression normal to the wall by a factor r takes a wall particle from 0.5 of its
+// size to 0.5 / sqrt(r): this acts only beyond r = 100, far past any shock of these materials
+// (docs/method.md, "Particle motion").
+constexpr double kWallStandoff = 0.05;
+
 }  // namespace
 
 Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles particles,
@@ -311,8 +317,11 @@ void Simulation::move_particles(double dt) {
     // Toward a wall a particle covers at most half its distance from it, so it never crosses:
     // a material particle squeezed against a wall (an ejected fragment thrown back onto the
     // inflow wall of the high-velocity impacts) stops short of it, where eq. (45) alone could
-    // carry it through. A kinematic void particle keeps the same distance from an outflow side
-    // too (a material particle leaves through one: solver/outflow_sides.hpp).
+    // carry it through. Nor does a material particle come nearer than kWallStandoff of its own
+    // size sqrt(m / rho): halving alone let particles squeezed onto a wall reach a round-off
+    // distance from it, where their faces with their own images turn over. A kinematic void
+    // particle keeps the same distance from an outflow side too (a material particle leaves
+    // through one: solver/outflow_sides.hpp).
     for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
       const int f = mesh_.cell_faces[k];
       if (!(kinematic ? mesh_.is_boundary_face(f) : mesh_.is_wall_face(f))) continue;
@@ -320,9 +329,12 @@ void Simulation::move_particles(double dt) {
       const int g = mesh_.face_right[f];
       const double gap = 0.5 * ((points_.x[g] - points_.x[i]) * nx + (points_.y[g] - points_.y[i]) * ny);
       const double toward = dx * nx + dy * ny;
-      if (toward > 0.5 * gap) {
-        dx -= (toward - 0.5 * gap) * nx;
-        dy -= (toward - 0.5 * gap) * ny;
+      const double standoff =
+          kinematic ? 0.0 : kWallStandoff * std::sqrt(particles_.mass[i] / particles_.density[i]);
+      const double allowed = std::max(0.0, std::min(0.5 * gap, gap - standoff));
+      if (toward > allowed) {
+        dx -= (toward - allowed) * nx;
+        dy -= (toward - allowed) * ny;
       }
     }
     particles_.x[i] += dx;
