@@ -1,6 +1,7 @@
 #include "tessera/solver/particle_motion.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace tessera {
 
@@ -13,9 +14,6 @@ namespace {
 // reach it and stay clear of the second row of a channel's side walls once a shock along the
 // channel has thinned the cells (docs/method.md, "Particle motion").
 constexpr double kWallBand = 3.0;
-
-// For any polygon P >= 2 sqrt(pi V), so its size 2V/P is at most sqrt(V / pi).
-constexpr double kSizeOverRootArea = 0.5641895835477563;
 
 }  // namespace
 
@@ -47,10 +45,12 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
     }
     // Or its generator lies within kWallBand cell sizes of a reflective side.
     const double xp = points.x[c], yp = points.y[c];
+    // For any polygon P >= 2 sqrt(pi V), so its size 2V/P is at most sqrt(V / pi): a generator
+    // farther than kWallBand sqrt(V / pi) from a wall needs no perimeter.
+    const double widest_band_squared = kWallBand * kWallBand * mesh.cell_area[c] / std::numbers::pi;
     const auto near = [&](Side side, double distance) {
-      if (domain.kind(side) != BoundaryKind::wall) return false;
-      const double band = kWallBand * kSizeOverRootArea * std::sqrt(mesh.cell_area[c]);
-      return distance < band && distance < kWallBand * cell_size(mesh, static_cast<std::size_t>(c));
+      return domain.kind(side) == BoundaryKind::wall && distance * distance < widest_band_squared &&
+             distance < kWallBand * cell_size(mesh, static_cast<std::size_t>(c));
     };
     x_wall = x_wall || near(Side::x_min, xp - domain.x_min) || near(Side::x_max, domain.x_max - xp);
     y_wall = y_wall || near(Side::y_min, yp - domain.y_min) || near(Side::y_max, domain.y_max - yp);
