@@ -248,12 +248,24 @@ TEST(Cli, TimestepBelowTheFloorIsStatusThreeAndSavesTheState) {
   const fs::path out = scratch("floor");
   const Result r = tessera("run " + kSod + " -o " + out.string() + " --set run.dt_min=1");
   EXPECT_EQ(r.status, 3);
-  for (const char* words :
-       {"step 1,", "run.dt_min", "particle ", "material '", "failure_snapshot.h5"})
+  for (const char* words : {"step 1,", "run.dt_min", "particle ", "material '", "size ",
+                            "signal speed", "approach speed", "failure_snapshot.h5"})
     EXPECT_NE(r.err.find(words), std::string::npos) << words << "\n" << r.err;
   EXPECT_TRUE(fs::exists(out / "failure_snapshot.h5"));
   EXPECT_TRUE(fs::exists(out / "failure_checkpoint.h5"));
   EXPECT_EQ(tessera::read_snapshot(out / "failure_snapshot.h5").particles.size(), 2000u);
+}
+
+// The report names what sets the step: gas at an absurd speed into a wall closes on the wall's
+// image at twice that speed, far above its sound speed, and the message says the approach, not
+// the waves, sets the step (issue 8: a message gave only the signal speed beside dt = 1e-18 s).
+TEST(Cli, AStepSetByTheApproachSpeedSaysSo) {
+  const fs::path out = scratch("approach");
+  const Result r = tessera("run " + kSod + " -o " + out.string() +
+                           " --set region[0].velocity=[1e200,0.0]");
+  EXPECT_EQ(r.status, 3);
+  for (const char* words : {"run.dt_min", "approach speed 2e+200 m/s", "the approach, not the waves"})
+    EXPECT_NE(r.err.find(words), std::string::npos) << words << "\n" << r.err;
 }
 
 // Health check: a CFL step that falls below run.dt_collapse of the run's largest stops the run

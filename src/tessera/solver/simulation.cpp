@@ -181,10 +181,18 @@ std::string Simulation::describe_step_limit() const {
     shape += particles_.is_void[i]
                  ? " (crushed void: raise [void] remove_fraction so it is removed sooner)"
                  : " (a crushed cell: refine the lattice there, or lower run.cfl)";
-  return fmt::format(
-      "{} {} (material '{}') at ({:.6g}, {:.6g}) m: {}, signal speed {:.6g} m/s", kind, i,
-      materials_[particles_.material[i]].name, particles_.x[i], particles_.y[i], shape,
-      signal_speed_[i]);
+  const CellStepTerms terms =
+      cell_step_terms(mesh_, *coordinates_, particles_, signal_speed_, i,
+                      run_.void_control.motion == VoidMotion::paper);
+  std::string speeds = fmt::format(
+      "size {:.3g} m, signal speed {:.6g} m/s, approach speed {:.6g} m/s (the fastest normal "
+      "velocity difference with a neighbour or a wall's image)",
+      terms.size, terms.signal_speed, terms.approach_speed);
+  if (terms.approach_speed > terms.signal_speed)
+    speeds += ": the approach, not the waves, sets the step";
+  return fmt::format("{} {} (material '{}') at ({:.6g}, {:.6g}) m: {}, {}", kind, i,
+                     materials_[particles_.material[i]].name, particles_.x[i], particles_.y[i],
+                     shape, speeds);
 }
 
 std::string Simulation::step_limiting_material() const {

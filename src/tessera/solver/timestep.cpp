@@ -12,6 +12,16 @@ namespace {
 double cell_crossing_time(const Mesh& mesh, const Coordinates& coordinates,
                           const Particles& particles, const std::vector<double>& signal_speed,
                           long c, bool void_has_step) {
+  const CellStepTerms terms = cell_step_terms(mesh, coordinates, particles, signal_speed,
+                                              static_cast<std::size_t>(c), void_has_step);
+  return terms.size / (terms.signal_speed + terms.approach_speed);
+}
+
+}  // namespace
+
+CellStepTerms cell_step_terms(const Mesh& mesh, const Coordinates& coordinates,
+                              const Particles& particles, const std::vector<double>& signal_speed,
+                              std::size_t c, bool void_has_step) {
   // A kinematic void cell has no waves; it only must not be crossed in one step by the
   // relative motion of its neighbours (its signal speed counts as zero).
   const bool kinematic_void = !void_has_step && particles.is_void[c];
@@ -36,11 +46,8 @@ double cell_crossing_time(const Mesh& mesh, const Coordinates& coordinates,
                                      : std::min(mesh.cell_area[c],
                                                 coordinates.in_plane_area(mesh, static_cast<int>(c),
                                                                           particles.volume(c)));
-  const double size = 2.0 * area / perimeter;
-  return size / ((kinematic_void ? 0.0 : signal_speed[c]) + velocity_jump);
+  return {2.0 * area / perimeter, kinematic_void ? 0.0 : signal_speed[c], velocity_jump};
 }
-
-}  // namespace
 
 StableStep cfl_timestep(const Mesh& mesh, const Coordinates& coordinates,
                         const Particles& particles, const std::vector<double>& signal_speed,

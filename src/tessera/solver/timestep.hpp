@@ -31,4 +31,14 @@ StableStep cfl_timestep(const Mesh& mesh, const Coordinates& coordinates,
                         const Particles& particles, const std::vector<double>& signal_speed,
                         double cfl, bool void_has_step);
 
+// The terms of one cell's crossing time h / (c + |du|), for reports on the limiting cell.
+struct CellStepTerms {
+  double size;           // h = 2 V / P [m]
+  double signal_speed;   // c [m/s] (zero for a kinematic void cell)
+  double approach_speed; // |du| [m/s], the fastest normal closing or opening with a neighbour
+};
+CellStepTerms cell_step_terms(const Mesh& mesh, const Coordinates& coordinates,
+                              const Particles& particles, const std::vector<double>& signal_speed,
+                              std::size_t cell, bool void_has_step);
+
 }  // namespace tessera
