@@ -186,19 +186,25 @@ TEST(VoronoiMesh, CellsAllowedToTangleOnlyAmongThemselves) {
   EXPECT_FALSE(update_mesh_geometry(b.points, b.mesh, may_tangle));
 }
 
-TEST(VoronoiMesh, ParticleOutsideTheDomainIsAnError) {
-  const Domain d{0.0, 1.0, 0.0, 1.0};
-  Particles p = random_points(d, 50, 1);
-  p.x[7] = 1.5;
+// The error a mesh of these particles stops with (empty if none).
+std::string mesh_error(const Particles& p, const Domain& d) {
   Mesh m;
   PointPositions pts;
   try {
     build_voronoi_mesh(p, d, m, pts);
-    ADD_FAILURE() << "a particle outside the domain was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("outside the domain"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("crossed a wall in one step"), std::string::npos);
+    return e.what();
   }
+  return std::string();
+}
+
+TEST(VoronoiMesh, ParticleOutsideTheDomainIsAnError) {
+  const Domain d{0.0, 1.0, 0.0, 1.0};
+  Particles p = random_points(d, 50, 1);
+  p.x[7] = 1.5;
+  const std::string what = mesh_error(p, d);
+  EXPECT_NE(what.find("outside the domain"), std::string::npos) << what;
+  EXPECT_NE(what.find("crossed a wall in one step"), std::string::npos) << what;
 }
 
 // A particle on a wall got there by being pressed against it step after step (a step covers at
@@ -207,17 +213,10 @@ TEST(VoronoiMesh, ParticleSqueezedOntoAWallIsNamedAsSuch) {
   const Domain d{0.0, 1.0, 0.0, 1.0};
   Particles p = random_points(d, 50, 1);
   p.x[7] = 0.0;
-  Mesh m;
-  PointPositions pts;
-  try {
-    build_voronoi_mesh(p, d, m, pts);
-    ADD_FAILURE() << "a particle on the wall was accepted";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("particle 7"), std::string::npos) << what;
-    EXPECT_NE(what.find("on the wall x_min"), std::string::npos) << what;
-    EXPECT_NE(what.find("squeezed onto the wall"), std::string::npos) << what;
-  }
+  const std::string what = mesh_error(p, d);
+  EXPECT_NE(what.find("particle 7"), std::string::npos) << what;
+  EXPECT_NE(what.find("on the wall x_min"), std::string::npos) << what;
+  EXPECT_NE(what.find("squeezed onto the wall"), std::string::npos) << what;
 }
 
 }  // namespace

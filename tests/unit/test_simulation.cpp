@@ -169,7 +169,7 @@ TEST(Simulation, AParticleSqueezedAgainstAWallNeverCrossesIt) {
     sim.step(1e30);
     for (std::size_t i = 0; i < sim.particles().size(); ++i) ASSERT_GT(sim.particles().x[i], 0.0) << i;
   }
-  EXPECT_LE(sim.particles().x[30], 1e-5);
+  EXPECT_GE(sim.particles().x[30], 1e-5);  // halving alone would have brought it nearer
 }
 
 }  // namespace

@@ -147,24 +147,22 @@ constexpr const char* kSqueezedOntoWall =
     "\"Particle motion\", known limits); a square lattice next to a wall that a shock strikes "
     "square-on holds at any Mach number";
 
-// The wall side a particle lies on (within `tolerance` of it), if any.
-const char* wall_touched(const Domain& d, double x, double y, double tolerance) {
+// The side of the box nearest to (x, y) that is not periodic, and the distance to it (negative
+// outside the box).
+struct NearestSide {
+  Side side = Side::x_min;
+  double distance = std::numeric_limits<double>::infinity();
+};
+NearestSide nearest_side(const Domain& d, double x, double y) {
+  NearestSide nearest;
   for (const Side side : kSides) {
     if (d.kind(side) == BoundaryKind::periodic) continue;
     const double distance = side == Side::x_min   ? x - d.x_min
                             : side == Side::x_max ? d.x_max - x
                             : side == Side::y_min ? y - d.y_min
                                                   : d.y_max - y;
-    if (distance >= 0.0 && distance <= tolerance) return side_name(side);
+    if (distance < nearest.distance) nearest = {side, distance};
   }
-  return nullptr;
-}
-
-// The distance from (x, y) to the nearest side that is not periodic.
-double wall_distance(const Domain& d, double x, double y) {
-  double nearest = std::numeric_limits<double>::infinity();
-  if (!d.periodic_x()) nearest = std::min({nearest, x - d.x_min, d.x_max - x});
-  if (!d.periodic_y()) nearest = std::min({nearest, y - d.y_min, d.y_max - y});
   return nearest;
 }
 
@@ -174,16 +172,17 @@ void check_inside(const Particles& p, const Domain& d) {
   const long first_outside = first_index_where(n, [&](long i) { return !inside(d, p.x[i], p.y[i]); });
   if (first_outside == n) return;
   const auto i = static_cast<std::size_t>(first_outside);
-  const char* wall = wall_touched(d, p.x[i], p.y[i], 0.0);
+  const NearestSide nearest = nearest_side(d, p.x[i], p.y[i]);
+  const bool on_wall = nearest.distance == 0.0;
   throw PhysicsError(fmt::format(
       "{} {} (material index {}) at ({:.6g}, {:.6g}) m, moving at ({:.6g}, {:.6g}) m/s, "
       "is {}: {}",
       p.is_void[i] ? "void particle" : "particle", i, p.material[i], p.x[i], p.y[i], p.u[i],
       p.v[i],
-      wall ? fmt::format("on the wall {}", wall)
-           : fmt::format("outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m", d.x_min,
-                         d.x_max, d.y_min, d.y_max),
-      wall ? kSqueezedOntoWall
+      on_wall ? fmt::format("on the wall {}", side_name(nearest.side))
+              : fmt::format("outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m", d.x_min,
+                            d.x_max, d.y_min, d.y_max),
+      on_wall ? kSqueezedOntoWall
            : "it crossed a wall in one step; lower run.cfl or rebuild the mesh more often "
              "(run.mesh_rebuild_every)"));
 }
@@ -285,14 +284,16 @@ bool Builder::attempt(double band) {
     std::string where;
     // A particle a millionth of the spacing from a wall: its faces with its own images are
     // round-off, and it is the cause.
-    for (std::size_t c = 0; c < mesh_->n_cells && where.empty(); ++c)
-      if (const char* wall = wall_touched(*domain_, points_->x[c], points_->y[c], 1e-6 * spacing_))
+    for (std::size_t c = 0; c < mesh_->n_cells && where.empty(); ++c) {
+      const NearestSide nearest = nearest_side(*domain_, points_->x[c], points_->y[c]);
+      if (nearest.distance >= 0.0 && nearest.distance <= 1e-6 * spacing_)
         where = fmt::format(": {} {} (material index {}) at ({:.6g}, {:.6g}) m is {:.3g} of the "
                             "spacing from the wall {}: {}",
                             particles_->is_void[c] ? "void particle" : "particle", c,
                             particles_->material[c], points_->x[c], points_->y[c],
-                            wall_distance(*domain_, points_->x[c], points_->y[c]) / spacing_,
-                            wall, kSqueezedOntoWall);
+                            nearest.distance / spacing_, side_name(nearest.side),
+                            kSqueezedOntoWall);
+    }
     for (std::size_t c = 0; c < mesh_->n_cells && where.empty(); ++c)
       if (!(mesh_->cell_area[c] > 0.0))
         where = fmt::format(": the cell of {} {} at ({:.6g}, {:.6g}) m has area {:.3g} m^2",

@@ -138,9 +138,8 @@ void Simulation::update_signal_speed() {
 // particle that limits the step. (The largest step is not in the checkpoint: after a restart
 // it is the largest since.)
 double Simulation::stable_timestep() {
-  const bool void_has_step = run_.void_control.motion == VoidMotion::paper;
   const StableStep stable =
-      cfl_timestep(mesh_, *coordinates_, particles_, signal_speed_, run_.cfl, void_has_step);
+      cfl_timestep(mesh_, *coordinates_, particles_, signal_speed_, run_.cfl, void_has_waves());
   limiting_cell_ = stable.cell;
   limiting_material_ = particles_.material[stable.cell];
   limiting_is_void_ = particles_.is_void[stable.cell] != 0;
@@ -182,8 +181,7 @@ std::string Simulation::describe_step_limit() const {
                  ? " (crushed void: raise [void] remove_fraction so it is removed sooner)"
                  : " (a crushed cell: refine the lattice there, or lower run.cfl)";
   const CellStepTerms terms =
-      cell_step_terms(mesh_, *coordinates_, particles_, signal_speed_, i,
-                      run_.void_control.motion == VoidMotion::paper);
+      cell_step_terms(mesh_, *coordinates_, particles_, signal_speed_, i, void_has_waves());
   std::string speeds = fmt::format(
       "size {:.3g} m, signal speed {:.6g} m/s, approach speed {:.6g} m/s (the fastest normal "
       "velocity difference with a neighbour or a wall's image)",
@@ -215,8 +213,7 @@ double Simulation::step(double max_dt) {
   old_v_ = particles_.v;
   clock.lap(timings_.timestep);
   try {
-    coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces,
-                      run_.void_control.motion == VoidMotion::paper);
+    coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces, void_has_waves());
     clock.lap(timings_.coupling);
     hydro_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_, particles_);
     boundary_flow_.add_pressure_fluxes(dt, mesh_, *coordinates_, particles_,

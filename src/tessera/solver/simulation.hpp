@@ -87,6 +87,9 @@ class Simulation {
   }
 
  private:
+  // The paper's void (section 3.5) carries waves and fluxes and has a timestep of its own; the
+  // kinematic void does not.
+  bool void_has_waves() const { return run_.void_control.motion == VoidMotion::paper; }
   void note_what_the_problem_has();  // any_strength_, any_failure_, has_void_
   void rebuild_mesh();
   void build_mesh();
