@@ -157,6 +157,22 @@ namespace {
 // half the stream's speed, a hundred times its distance in one step. It is already nearer the
 // wall than its standoff (5 % of its size), so it comes no nearer, and the run goes on (the mesh
 // would have no cell for it).
+// A step cut short to land on an output time (step(max_dt) below the stable step) does not
+// hold back the next: its growth limit (run.dt_max_growth) starts from the step the limits
+// allowed, not from the short one. Gas at rest keeps its stable step, so the step after the
+// cut is that step again, where growing from the cut would give 1.1 x 1e-3 of it.
+TEST(Simulation, AStepCutShortForAnOutputTimeDoesNotHoldBackTheNext) {
+  const double gamma = 1.4;
+  RunControl run;
+  run.end_time = 1.0;
+  Simulation sim(Domain{0, 1, 0, 1}, ideal_gas_table(gamma), jittered_gas(10, 0.1, 1.0, 1.0, gamma, 3),
+                 run);
+  for (int s = 0; s < 3; ++s) sim.step(1e30);
+  const double stable = sim.last_dt();
+  EXPECT_DOUBLE_EQ(sim.step(1e-3 * stable), 1e-3 * stable);
+  EXPECT_NEAR(sim.step(1e30), stable, 1e-9 * stable);
+}
+
 TEST(Simulation, AParticleSqueezedAgainstAWallNeverCrossesIt) {
   const double gamma = 1.4;
   Particles p = jittered_gas(10, 0.0, 1.0, 1e-3, gamma, 1);

@@ -83,6 +83,7 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_attribute(file, "tessera_checkpoint", kCheckpointVersion);
   write_attribute(file, "time", s.time);
   write_attribute(file, "last_dt", s.last_dt);
+  write_attribute(file, "last_allowed_dt", s.last_allowed_dt);
   write_attribute(file, "plastic_work", s.plastic_work);
   write_attribute(file, "steps", s.steps);
   write_attribute(file, "rebuilds", s.rebuilds);
@@ -154,6 +155,10 @@ Checkpoint read_file(hid_t file) {
   SimulationState& s = checkpoint.simulation;
   s.time = read_attribute<double>(file, "time");
   s.last_dt = read_attribute<double>(file, "last_dt");
+  // Checkpoints written before it limited the growth (the same version) have none.
+  s.last_allowed_dt = H5Aexists(file, "last_allowed_dt") > 0
+                          ? read_attribute<double>(file, "last_allowed_dt")
+                          : s.last_dt;
   s.plastic_work = read_attribute<double>(file, "plastic_work");
   s.steps = read_attribute<long>(file, "steps");
   s.rebuilds = read_attribute<long>(file, "rebuilds");

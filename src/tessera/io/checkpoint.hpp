@@ -2,8 +2,8 @@
 // Checkpoints: one HDF5 file holding everything a run needs to continue bit for bit, the
 // simulation's state (particles, the convected mesh, counters) and the output schedule.
 //
-// File layout (attribute tessera_checkpoint = format version 3):
-//   /                 attributes time, last_dt, plastic_work, steps, rebuilds,
+// File layout (attribute tessera_checkpoint = format version 4):
+//   /                 attributes time, last_dt, last_allowed_dt, plastic_work, steps, rebuilds,
 //                     steps_since_rebuild, void_removed, void_added, outflow_removed
 //   /boundary_flow/<name> mass, momentum_x, momentum_y, energy: 4 each, by side
 //   /particles/<name> every Particles array, one entry per particle (attribute next_id)

@@ -72,6 +72,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
       plastic_work_(state.plastic_work),
       time_(state.time),
       last_dt_(state.last_dt),
+      last_allowed_dt_(state.last_allowed_dt),
       steps_(state.steps),
       rebuilds_(state.rebuilds),
       steps_since_rebuild_(state.steps_since_rebuild),
@@ -92,7 +93,7 @@ void Simulation::note_what_the_problem_has() {
 
 SimulationState Simulation::state() const {
   return SimulationState{particles_,  mesh_,           points_,        time_,
-                         last_dt_,    plastic_work_,   steps_,         rebuilds_,
+                         last_dt_,    last_allowed_dt_, plastic_work_, steps_, rebuilds_,
                          steps_since_rebuild_, void_removed_, void_added_, outflow_removed_,
                          boundary_flow_};
 }
@@ -204,7 +205,11 @@ double Simulation::step(double max_dt) {
   update_signal_speed();
   double dt = stable_timestep();
   if (steps_ == 0 && run_.dt_initial > 0.0) dt = std::min(dt, run_.dt_initial);
-  if (last_dt_ > 0.0) dt = std::min(dt, run_.dt_max_growth * last_dt_);
+  if (last_allowed_dt_ > 0.0) dt = std::min(dt, run_.dt_max_growth * last_allowed_dt_);
+  // A step cut short to land on an output or end time says nothing of the stable step: the
+  // growth limit of the next one starts from the step the limits allowed (docs/method.md,
+  // "Timestep").
+  const double allowed_dt = dt;
   dt = std::min(dt, max_dt);
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw PhysicsError(fmt::format("the timestep became {} at step {}, t = {:.6g} s", dt,
@@ -242,6 +247,7 @@ double Simulation::step(double max_dt) {
   move_particles(dt);
   time_ += dt;
   last_dt_ = dt;
+  last_allowed_dt_ = allowed_dt;
   ++steps_;
   check_state();
   clock.lap(timings_.motion);

@@ -126,6 +126,7 @@ class Simulation {
   double plastic_work_ = 0.0;
   double time_ = 0.0;
   double last_dt_ = 0.0;
+  double last_allowed_dt_ = 0.0;  // the last step before an output time cut it short
   long steps_ = 0;
   long rebuilds_ = 0;
   int steps_since_rebuild_ = 0;

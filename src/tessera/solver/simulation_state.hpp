@@ -15,7 +15,9 @@ struct SimulationState {
   Mesh mesh;
   PointPositions points;  // particles then ghosts, as the mesh was last moved
   double time = 0.0;          // [s]
-  double last_dt = 0.0;       // [s], limits the growth of the next step
+  double last_dt = 0.0;       // [s], the last step taken
+  double last_allowed_dt = 0.0;  // [s], the last step before an output time cut it short,
+                                 // which limits the growth of the next step
   double plastic_work = 0.0;  // [J per metre of depth]
   long steps = 0;
   long rebuilds = 0;
