@@ -77,24 +77,24 @@ std::vector<T> column_of(const std::vector<OutputProgress::Snapshot>& snapshots,
   return column;
 }
 
-void write_file(const fs::path& path, const Checkpoint& checkpoint) {
-  const SimulationState& s = checkpoint.simulation;
+void write_file(const fs::path& path, const SimulationStateView& s, const OutputProgress& o) {
+  const SimulationCounters& counters = s.counters;
   Handle file = create_file(path.string());
   write_attribute(file, "tessera_checkpoint", kCheckpointVersion);
-  write_attribute(file, "time", s.time);
-  write_attribute(file, "last_dt", s.last_dt);
-  write_attribute(file, "last_allowed_dt", s.last_allowed_dt);
-  write_attribute(file, "plastic_work", s.plastic_work);
-  write_attribute(file, "steps", s.steps);
-  write_attribute(file, "rebuilds", s.rebuilds);
-  write_attribute(file, "steps_since_rebuild", s.steps_since_rebuild);
-  write_attribute(file, "void_removed", s.void_removed);
-  write_attribute(file, "void_added", s.void_added);
-  write_attribute(file, "outflow_removed", s.outflow_removed);
+  write_attribute(file, "time", counters.time);
+  write_attribute(file, "last_dt", counters.last_dt);
+  write_attribute(file, "last_allowed_dt", counters.last_allowed_dt);
+  write_attribute(file, "plastic_work", counters.plastic_work);
+  write_attribute(file, "steps", counters.steps);
+  write_attribute(file, "rebuilds", counters.rebuilds);
+  write_attribute(file, "steps_since_rebuild", counters.steps_since_rebuild);
+  write_attribute(file, "void_removed", counters.void_removed);
+  write_attribute(file, "void_added", counters.void_added);
+  write_attribute(file, "outflow_removed", counters.outflow_removed);
 
   create_group(file, "/boundary_flow");
   for (const auto& [name, member] : kFlowColumns) {
-    const std::array<double, 4>& values = s.boundary_flow.*member;
+    const std::array<double, 4>& values = counters.boundary_flow.*member;
     write_vector(file, fmt::format("/boundary_flow/{}", name), std::vector<double>(values.begin(), values.end()));
   }
 
@@ -122,7 +122,6 @@ void write_file(const fs::path& path, const Checkpoint& checkpoint) {
   write_vector(file, "/points/x", s.points.x);
   write_vector(file, "/points/y", s.points.y);
 
-  const OutputProgress& o = checkpoint.output;
   create_group(file, "/output");
   Handle output = open_group(file, "/output");
   write_attribute(output, "next_history", o.next_history);
@@ -153,22 +152,23 @@ Checkpoint read_file(hid_t file) {
                                          version, kCheckpointVersion));
   Checkpoint checkpoint;
   SimulationState& s = checkpoint.simulation;
-  s.time = read_attribute<double>(file, "time");
-  s.last_dt = read_attribute<double>(file, "last_dt");
+  SimulationCounters& counters = s.counters;
+  counters.time = read_attribute<double>(file, "time");
+  counters.last_dt = read_attribute<double>(file, "last_dt");
   // Checkpoints written before it limited the growth (the same version) have none.
-  s.last_allowed_dt = H5Aexists(file, "last_allowed_dt") > 0
-                          ? read_attribute<double>(file, "last_allowed_dt")
-                          : s.last_dt;
-  s.plastic_work = read_attribute<double>(file, "plastic_work");
-  s.steps = read_attribute<long>(file, "steps");
-  s.rebuilds = read_attribute<long>(file, "rebuilds");
-  s.steps_since_rebuild = read_attribute<int>(file, "steps_since_rebuild");
-  s.void_removed = read_attribute<long>(file, "void_removed");
-  s.void_added = read_attribute<long>(file, "void_added");
-  s.outflow_removed = read_attribute<long>(file, "outflow_removed");
+  counters.last_allowed_dt = H5Aexists(file, "last_allowed_dt") > 0
+                                 ? read_attribute<double>(file, "last_allowed_dt")
+                                 : counters.last_dt;
+  counters.plastic_work = read_attribute<double>(file, "plastic_work");
+  counters.steps = read_attribute<long>(file, "steps");
+  counters.rebuilds = read_attribute<long>(file, "rebuilds");
+  counters.steps_since_rebuild = read_attribute<int>(file, "steps_since_rebuild");
+  counters.void_removed = read_attribute<long>(file, "void_removed");
+  counters.void_added = read_attribute<long>(file, "void_added");
+  counters.outflow_removed = read_attribute<long>(file, "outflow_removed");
   for (const auto& [name, member] : kFlowColumns) {
     const auto values = read_vector<double>(file, fmt::format("/boundary_flow/{}", name), 4);
-    std::copy(values.begin(), values.end(), (s.boundary_flow.*member).begin());
+    std::copy(values.begin(), values.end(), (counters.boundary_flow.*member).begin());
   }
 
   const std::size_t n = read_vector<double>(file, "/particles/x").size();
@@ -219,9 +219,10 @@ Checkpoint read_file(hid_t file) {
 
 }  // namespace
 
-void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
+void write_checkpoint(const fs::path& path, const SimulationStateView& simulation,
+                      const OutputProgress& output) {
   write_atomically(path, "checkpoint",
-                   [&](const fs::path& temporary) { write_file(temporary, checkpoint); });
+                   [&](const fs::path& temporary) { write_file(temporary, simulation, output); });
 }
 
 Checkpoint read_checkpoint(const fs::path& path) {

@@ -50,7 +50,8 @@ struct Checkpoint {
 };
 
 // Written to a temporary name and renamed into place; throws InputError naming the file.
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+void write_checkpoint(const std::filesystem::path& path, const SimulationStateView& simulation,
+                      const OutputProgress& output);
 
 // Throws InputError naming the file if it is missing or not a Tessera checkpoint.
 Checkpoint read_checkpoint(const std::filesystem::path& path);

@@ -126,7 +126,7 @@ void RunOutputs::write_next_snapshot(const Simulation& sim) {
 void RunOutputs::write_checkpoint(const Simulation& sim, const fs::path& file) {
   progress_.history_bytes = history_->bytes();
   progress_.probe_bytes = probes_.bytes();
-  tessera::write_checkpoint(file, Checkpoint{sim.state(), progress_});
+  tessera::write_checkpoint(file, sim.state(), progress_);
 }
 
 void RunOutputs::write_picture(const Simulation& sim) const {

@@ -69,17 +69,17 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
              run.inflow),
       inflow_(run.inflow, domain),
       outflow_(domain),
-      plastic_work_(state.plastic_work),
-      time_(state.time),
-      last_dt_(state.last_dt),
-      last_allowed_dt_(state.last_allowed_dt),
-      steps_(state.steps),
-      rebuilds_(state.rebuilds),
-      steps_since_rebuild_(state.steps_since_rebuild),
-      void_removed_(state.void_removed),
-      void_added_(state.void_added),
-      outflow_removed_(state.outflow_removed),
-      boundary_flow_(state.boundary_flow) {
+      plastic_work_(state.counters.plastic_work),
+      time_(state.counters.time),
+      last_dt_(state.counters.last_dt),
+      last_allowed_dt_(state.counters.last_allowed_dt),
+      steps_(state.counters.steps),
+      rebuilds_(state.counters.rebuilds),
+      steps_since_rebuild_(state.counters.steps_since_rebuild),
+      void_removed_(state.counters.void_removed),
+      void_added_(state.counters.void_added),
+      outflow_removed_(state.counters.outflow_removed),
+      boundary_flow_(state.counters.boundary_flow) {
   note_what_the_problem_has();
 }
 
@@ -91,11 +91,12 @@ void Simulation::note_what_the_problem_has() {
   has_void_ = has_void(particles_, run_.inflow);
 }
 
-SimulationState Simulation::state() const {
-  return SimulationState{particles_,  mesh_,           points_,        time_,
-                         last_dt_,    last_allowed_dt_, plastic_work_, steps_, rebuilds_,
-                         steps_since_rebuild_, void_removed_, void_added_, outflow_removed_,
-                         boundary_flow_};
+SimulationStateView Simulation::state() const {
+  return SimulationStateView{particles_, mesh_, points_,
+                             SimulationCounters{time_, last_dt_, last_allowed_dt_, plastic_work_,
+                                                steps_, rebuilds_, steps_since_rebuild_,
+                                                void_removed_, void_added_, outflow_removed_,
+                                                boundary_flow_}};
 }
 
 void Simulation::rebuild_mesh() {

@@ -55,8 +55,9 @@ class Simulation {
   // lines; empty before the first step.
   std::string step_limiting_material() const;
 
-  // A copy of everything the next steps depend on, for a checkpoint.
-  SimulationState state() const;
+  // Everything the next steps depend on, for a checkpoint: the arrays borrowed (valid until the
+  // next step), the counters copied.
+  SimulationStateView state() const;
 
   double time() const { return time_; }
   long step_count() const { return steps_; }
