@@ -70,7 +70,46 @@ def snapshot_at(out, time, tolerance=None):
 
 def fields(path):
     with h5py.File(path, "r") as f:
-        return {k: f["/fields/" + k][...] for k in ("x", "y", "pressure", "material", "is_void")}
+        found = {k: f["/fields/" + k][...] for k in ("x", "y", "pressure", "stress_xx", "material", "is_void")}
+        found["topology"] = f["/mesh/topology"][...]
+        found["time"] = f.attrs["time"]
+    return found
+
+
+def interface_cells(f):
+    """The material cells that share a Voronoi edge with a cell of another material (not void):
+    the cells on the projectile-plate interface."""
+    top, material, void = f["topology"], f["material"], f["is_void"]
+    first_owner, pairs = {}, []
+    k = cell = 0
+    while k < len(top):  # XDMF mixed polygons: 3, vertex count, vertex ids
+        count = int(top[k + 1])
+        ids = top[k + 2:k + 2 + count]
+        for j in range(count):
+            edge = (min(ids[j], ids[(j + 1) % count]), max(ids[j], ids[(j + 1) % count]))
+            other = first_owner.pop(edge, None)
+            if other is None:
+                first_owner[edge] = cell
+            else:
+                pairs.append((other, cell))
+        k += 2 + count
+        cell += 1
+    if not pairs:
+        return np.zeros(0, dtype=int)
+    a, b = np.array(pairs).T
+    across = (void[a] == 0) & (void[b] == 0) & (material[a] != material[b])
+    return np.unique(np.concatenate([a[across], b[across]]))
+
+
+def snapshots_between(out, start, end):
+    """(time, path) of the snapshots from start to end (to 0.1 %)."""
+    found = []
+    for path in sorted(out.glob("snapshot_*.h5")):
+        with h5py.File(path, "r") as f:
+            t = f.attrs["time"]
+        if start * (1 - 1e-3) <= t <= end * (1 + 1e-3):
+            found.append((t, path))
+    return found
 
 
 def probe_at(out, time):
@@ -101,6 +140,21 @@ def measure(out):
     if f is not None:
         projectile = (f["material"] == 0) & (f["is_void"] == 0)
         result["max_pressure_1us_GPa"] = f["pressure"][projectile].max() / 1e9
+        interface = interface_cells(f)
+        if interface.size:
+            result["interface_min_pressure_1us_GPa"] = f["pressure"][interface].min() / 1e9
+            result["interface_tension_x_1us_GPa"] = f["stress_xx"][interface].max() / 1e9
+    late = [fields(path) for t, path in snapshots_between(out, 3e-6, 8e-6)]
+    if late and late[-1]["time"] >= 8e-6 * (1 - 1e-3):  # only over the whole span
+        best = None
+        for f in late:
+            projectile = np.flatnonzero((f["material"] == 0) & (f["is_void"] == 0))
+            i = projectile[np.argmax(f["pressure"][projectile])]
+            if best is None or f["pressure"][i] > best[0]:
+                rear = f["x"][projectile].min()
+                best = (f["pressure"][i], f["time"], f["x"][i] - rear, f["y"][i])
+        result["core_max_pressure_3to8us_GPa"] = best[0] / 1e9
+        result["core_where"] = (best[1] * 1e6, best[2] * 1e3, best[3] * 1e3)
     f = at_time(out, 2e-6)
     if f is not None:
         result["min_pressure_2us_GPa"] = f["pressure"][f["is_void"] == 0].min() / 1e9
@@ -250,10 +304,19 @@ QUANTITIES = [  # key, label, unit, paper key, cases
     ("centre_pressure_1us_GPa", "pressure at the projectile's centre, 1 us", "GPa", "centre_pressure_1us_GPa", ("al",)),
     ("max_pressure_1us_GPa", "largest pressure in the projectile, 1 us", "GPa", "max_pressure_1us_GPa", ("steel",)),
     ("min_pressure_2us_GPa", "lowest pressure in the materials, 2 us", "GPa", "min_pressure_2us_GPa", ("al",)),
+    ("interface_min_pressure_1us_GPa", "lowest pressure at the steel-aluminium interface, 1 us", "GPa",
+     "interface_min_pressure_1us_GPa", ("steel",)),
+    ("interface_tension_x_1us_GPa", "largest tension sigma_x = -p + s_xx at the interface, 1 us", "GPa",
+     "interface_tension_x_1us_GPa", ("steel",)),
+    ("core_max_pressure_3to8us_GPa", "largest pressure in the projectile, 3-8 us (the focused core)", "GPa",
+     "core_max_pressure_3to8us_GPa", ("steel",)),
     ("penetration_8us_mm", "advance through the plate, 8 us", "mm", "penetration_8us_mm", ("al", "steel")),
     ("hole_width_8us_mm", "hole width, 8 us", "mm", "hole_width_8us_mm", ("al", "steel")),
     ("projectile_thickness_8us_mm", "projectile's thickness in x, 8 us", "mm", "projectile_thickness_8us_mm", ("al",)),
 ]
+
+
+LABEL_WIDTH = max(len(label) for _, label, *_ in QUANTITIES) + 2
 
 
 def paper_values(ref, key):
@@ -275,7 +338,7 @@ def print_case(case, out, ours, ref):
         fl, sph = paper_values(ref, paper_key)
         if case not in cases and key != "centre_pressure_1us_GPa":
             continue
-        text = f"  {label + ':':42s}{shown(ours[key])} {unit}"
+        text = f"  {label + ':':{LABEL_WIDTH}s}{shown(ours[key])} {unit}"
         if ours[key] is None:
             text += " (not reached)"
         if fl is not None:
@@ -342,6 +405,11 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
             sentence += ("; " if close or far else "") + (f"not reached (the run ends at {ours['end_us']:.3g} us): "
                                                           + "; ".join(unreached))
         lines += [sentence + ".", ""]
+        if ours.get("core_where"):
+            t, behind, y = ours["core_where"]
+            lines += [f"The projectile's largest pressure from 3 us on is at {t:g} us, {behind:.2f} mm from "
+                      f"its rear (its lowest x) and {y:+.2f} mm from the axis: the focused core the paper "
+                      "finds 'very near the rear of the projectile', at no stated time.", ""]
         for path in figures.get(case, []):
             if "pressure" in path.name:
                 caption = (f"Fig. {CASES[case]['figure']}: {CASES[case]['title']}, pressure (1 GPa contours) "

@@ -227,6 +227,9 @@ TEST(ValidationReport, AFailedRunIsReportedAsFailed) {
   const std::string section = slurp(dir / "hv" / "report.md");
   EXPECT_HAS(section, "steel on aluminium (");
   EXPECT_HAS(section, "; **failed**: the simulation went non-physical: step 1");
+  // The steel case's figures of section 4.4, the interface's and the focused core's included.
+  EXPECT_HAS(section, "| lowest pressure at the steel-aluminium interface, 1 us (GPa) | - | -9.5 | - |");
+  EXPECT_HAS(section, "| largest pressure in the projectile, 3-8 us (the focused core) (GPa) | - | 27.2 | - |");
   EXPECT_HAS(section, "aluminium on aluminium: **not run yet**");
   const Outcome a = script(dir, kSource + "/validation/report.py " + (dir / "hv" / "report.md").string() +
                                     " -o " + (dir / "validation.md").string());
