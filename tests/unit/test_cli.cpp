@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cli_runner.hpp"
+#include "tessera/io/checkpoint.hpp"
 #include "tessera/io/snapshot.hpp"
 
 namespace {
@@ -116,6 +117,21 @@ TEST(Cli, RunThatCannotReachItsEndTimeIsStatusThree) {
   int lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
   EXPECT_EQ(lines, 5);
+}
+
+// The rolling checkpoint by wall time: with an interval shorter than any step, a run that then
+// fails (run.max_steps) has the checkpoint of its last step to continue from; by default (ten
+// minutes) and with no interval by simulated time, a run of a second writes none before its end.
+TEST(Cli, CheckpointsFollowTheWallClockInterval) {
+  const fs::path every_step = scratch("wall_checkpoints"), by_default = scratch("no_wall_checkpoints");
+  Result r = tessera("run " + kSod + " -o " + every_step.string() +
+                     " --set run.max_steps=3 --set output.checkpoint_wall_interval=1e-9");
+  EXPECT_EQ(r.status, 3) << r.err;
+  ASSERT_TRUE(fs::exists(every_step / "checkpoint.h5"));
+  EXPECT_EQ(tessera::read_checkpoint(every_step / "checkpoint.h5").simulation.counters.steps, 3);
+  r = tessera("run " + kSod + " -o " + by_default.string() + " --set run.max_steps=3");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_FALSE(fs::exists(by_default / "checkpoint.h5"));
 }
 
 // The particle fields of two snapshots agree bit for bit.

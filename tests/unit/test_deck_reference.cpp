@@ -167,6 +167,7 @@ split_ratio = 5.0
 history_interval = 1e-8
 snapshot_interval = 1e-7
 checkpoint_interval = 5e-7
+checkpoint_wall_interval = 300.0
 )";
 
 std::string read_text(const fs::path& path) {
@@ -208,6 +209,8 @@ TEST(DeckReference, DeckUsingEveryOptionLoads) {
   EXPECT_EQ(problem.run.void_control.motion, VoidMotion::paper);
   EXPECT_DOUBLE_EQ(problem.run.void_control.remove_fraction, 0.2);
   EXPECT_DOUBLE_EQ(problem.run.void_control.split_ratio, 5.0);
+  EXPECT_DOUBLE_EQ(problem.output.checkpoint_interval, 5e-7);
+  EXPECT_DOUBLE_EQ(problem.output.checkpoint_wall_interval, 300.0);
 }
 
 // A key is documented when docs/decks.md shows it as `key`, or a table as `[key]`,

@@ -16,8 +16,9 @@ struct ProbeSpec {
 struct OutputControl {
   double history_interval = 0.0;   // [s] between history.csv rows; 0 = every step
   double snapshot_interval = 0.0;  // [s] between snapshots; 0 = first and last only
-  double checkpoint_interval = 0.0;  // [s] between checkpoints; 0 = at the end only (the deck's
-                                     // default: a tenth of the end time)
+  double checkpoint_interval = 0.0;  // [s] of simulated time between checkpoints; 0 = none by it
+  double checkpoint_wall_interval = 0.0;  // [s] of wall time between checkpoints; 0 = none by it
+                                          // (the deck's default: 600 s)
   std::vector<ProbeSpec> probes;   // written to probes.csv at the history interval
 };
 

@@ -60,7 +60,8 @@ RunOutputs::RunOutputs(const Problem& problem, HistoryColumns columns, fs::path 
       history_(open_history(directory_ / "history.csv", columns_.names(), restart)),
       probes_(directory_ / "probes.csv", problem.output.probes, problem.particles,
               restart ? std::optional(restart->probe_bytes) : std::nullopt),
-      series_(directory_ / "snapshots.xdmf") {
+      series_(directory_ / "snapshots.xdmf"),
+      last_checkpoint_(std::chrono::steady_clock::now()) {
   if (!restart) progress_.problem_fingerprint = problem_fingerprint(problem);
   for (std::size_t k = 0; k < progress_.snapshots.size(); ++k) {
     const OutputProgress::Snapshot& s = progress_.snapshots[k];
@@ -90,9 +91,13 @@ void RunOutputs::write_due(const Simulation& sim, bool at_end) {
     write_next_snapshot(sim);
     advance_schedule(progress_.next_snapshot, output.snapshot_interval, time, tolerance_);
   }
-  if (time >= progress_.next_checkpoint - tolerance_) {
+  const std::chrono::duration<double> since_checkpoint = std::chrono::steady_clock::now() - last_checkpoint_;
+  const bool wall_due = output.checkpoint_wall_interval > 0.0 &&
+                        since_checkpoint.count() >= output.checkpoint_wall_interval;
+  if (time >= progress_.next_checkpoint - tolerance_ || wall_due) {
     write_checkpoint(sim, directory_ / "checkpoint.h5");
     advance_schedule(progress_.next_checkpoint, output.checkpoint_interval, time, tolerance_);
+    last_checkpoint_ = std::chrono::steady_clock::now();
   }
 }
 

@@ -133,16 +133,18 @@ VoidControl read_void(TableReader table) {
   return control;
 }
 
-// A rolling checkpoint by default: ten per run, each replacing the last, so that a failed or
-// killed run has a recent state to continue from.
-constexpr double kDefaultCheckpointsPerRun = 10.0;
+// A rolling checkpoint by default every ten minutes of wall time, each replacing the last, so
+// that a failed or killed run has a recent state to continue from, at no cost to a short run
+// (ten per run by simulated time wrote 330 MB into the 25 s impact at 76,800 particles).
+constexpr double kDefaultCheckpointWallInterval = 600.0;  // [s]
 
-OutputControl read_output(TableReader output, double end_time) {
+OutputControl read_output(TableReader output) {
   OutputControl control;
   control.history_interval = output.get_number("history_interval", 0.0, Range::at_least(0));
   control.snapshot_interval = output.get_number("snapshot_interval", 0.0, Range::at_least(0));
-  control.checkpoint_interval = output.get_number(
-      "checkpoint_interval", end_time / kDefaultCheckpointsPerRun, Range::at_least(0));
+  control.checkpoint_interval = output.get_number("checkpoint_interval", 0.0, Range::at_least(0));
+  control.checkpoint_wall_interval = output.get_number(
+      "checkpoint_wall_interval", kDefaultCheckpointWallInterval, Range::at_least(0));
   output.reject_unknown_keys();
   return control;
 }
@@ -166,9 +168,9 @@ Problem load_deck(const std::filesystem::path& deck, const std::vector<std::stri
   // [void] is optional: the kinematic void needs no settings (docs/decks.md).
   if (auto void_table = root.get_table("void")) problem.run.void_control = read_void(*void_table);
   if (auto output = root.get_table("output"))
-    problem.output = read_output(*output, problem.run.end_time);
+    problem.output = read_output(*output);
   else
-    problem.output.checkpoint_interval = problem.run.end_time / kDefaultCheckpointsPerRun;
+    problem.output.checkpoint_wall_interval = kDefaultCheckpointWallInterval;
   problem.output.probes = read_probes(root, document, source, problem.domain);
   root.reject_unknown_keys();
 
