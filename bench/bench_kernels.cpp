@@ -8,6 +8,8 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <omp.h>
+
 #include <random>
 #include <string>
 #include <vector>
@@ -217,6 +219,50 @@ void BM_LowVelocityImpactPhases(benchmark::State& state) {
   phase_counters(state, phases, kSteps);  // of the (last) run
 }
 BENCHMARK(BM_LowVelocityImpactPhases)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
+
+// How each phase scales from one thread to two (issue: every phase at least 1.8x), measured
+// so that the machine's load, which drifts by tens of percent over a minute, falls on both
+// alike: one simulation of the 76,800-particle impact alternates blocks of 8 steps (one
+// rebuild each, N_recon 8) on one thread and on two (its results do not depend on the thread
+// count), 16 blocks of each after 16 steps of warm-up. Counters: speedup_<phase> = its time on
+// one thread over its time on two, and speedup_step for the whole step.
+// The step's phases (solver/step_timings.hpp) by the names the counters give them; the
+// outflow and inflow phase is left out (the impact has neither: it takes microseconds).
+struct NamedPhase {
+  const char* name;
+  double StepTimings::*time;
+};
+constexpr NamedPhase kPhases[] = {
+    {"timestep", &StepTimings::timestep}, {"coupling", &StepTimings::coupling},
+    {"hydro", &StepTimings::hydro},       {"deviatoric", &StepTimings::deviatoric},
+    {"eos", &StepTimings::thermodynamics}, {"motion", &StepTimings::motion},
+    {"mesh_motion", &StepTimings::mesh_motion},
+    {"mesh_rebuild", &StepTimings::mesh_rebuild}};
+
+void BM_PhaseScaling(benchmark::State& state) {
+  const Problem problem = lv_impact_problem(240);
+  constexpr int kBlock = 8, kBlocks = 16, kWarmUp = 16;
+  const int most_threads = omp_get_max_threads();
+  StepTimings per_threads[2];  // the phases' time on one thread, on two
+  for (auto _ : state) {
+    Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+    for (int k = 0; k < kWarmUp; ++k) sim.step(1e30);
+    for (int block = 0; block < 2 * kBlocks; ++block) {
+      const int slot = block % 2;
+      omp_set_num_threads(slot + 1);
+      const StepTimings before = sim.timings();
+      for (int k = 0; k < kBlock; ++k) sim.step(1e30);
+      for (const NamedPhase& phase : kPhases)
+        per_threads[slot].*phase.time += sim.timings().*phase.time - before.*phase.time;
+    }
+  }
+  omp_set_num_threads(most_threads);
+  const StepTimings &one = per_threads[0], &two = per_threads[1];
+  state.counters["speedup_step"] = one.total() / two.total();
+  for (const NamedPhase& phase : kPhases)
+    state.counters[std::string("speedup_") + phase.name] = one.*phase.time / two.*phase.time;
+}
+BENCHMARK(BM_PhaseScaling)->Unit(benchmark::kSecond)->Iterations(1);
 
 // Steps a simulation to the end time of its deck; returns the particle-steps taken.
 long run_to_end(Simulation& sim, double end_time) {
