@@ -123,7 +123,8 @@ TEST(Cli, RunThatCannotReachItsEndTimeIsStatusThree) {
 // fails (run.max_steps) has the checkpoint of its last step to continue from; by default (ten
 // minutes) and with no interval by simulated time, a run of a second writes none before its end.
 TEST(Cli, CheckpointsFollowTheWallClockInterval) {
-  const fs::path every_step = scratch("wall_checkpoints"), by_default = scratch("no_wall_checkpoints");
+  const fs::path every_step = scratch("wall_checkpoints");
+  const fs::path by_default = scratch("no_wall_checkpoints");
   Result r = tessera("run " + kSod + " -o " + every_step.string() +
                      " --set run.max_steps=3 --set output.checkpoint_wall_interval=1e-9");
   EXPECT_EQ(r.status, 3) << r.err;

@@ -165,8 +165,8 @@ TEST(Simulation, AStepCutShortForAnOutputTimeDoesNotHoldBackTheNext) {
   const double gamma = 1.4;
   RunControl run;
   run.end_time = 1.0;
-  Simulation sim(Domain{0, 1, 0, 1}, ideal_gas_table(gamma), jittered_gas(10, 0.1, 1.0, 1.0, gamma, 3),
-                 run);
+  Simulation sim(Domain{0, 1, 0, 1}, ideal_gas_table(gamma),
+                 jittered_gas(10, 0.1, 1.0, 1.0, gamma, 3), run);
   for (int s = 0; s < 3; ++s) sim.step(1e30);
   const double stable = sim.last_dt();
   EXPECT_DOUBLE_EQ(sim.step(1e-3 * stable), 1e-3 * stable);

@@ -91,7 +91,8 @@ void RunOutputs::write_due(const Simulation& sim, bool at_end) {
     write_next_snapshot(sim);
     advance_schedule(progress_.next_snapshot, output.snapshot_interval, time, tolerance_);
   }
-  const std::chrono::duration<double> since_checkpoint = std::chrono::steady_clock::now() - last_checkpoint_;
+  const std::chrono::duration<double> since_checkpoint =
+      std::chrono::steady_clock::now() - last_checkpoint_;
   const bool wall_due = output.checkpoint_wall_interval > 0.0 &&
                         since_checkpoint.count() >= output.checkpoint_wall_interval;
   if (time >= progress_.next_checkpoint - tolerance_ || wall_due) {

@@ -1,9 +1,10 @@
 #pragma once
 // What a run writes into its output directory, and when: history.csv and probes.csv rows at
 // the history interval, snapshot_NNNNN.h5 with their snapshots.xdmf index at the snapshot
-// interval, checkpoint.h5 at the checkpoint intervals (of simulated and of wall time), density.png of the last state. Where the
-// schedule stands (io/checkpoint.hpp's OutputProgress) goes into every checkpoint, so a
-// restarted run carries on writing as if uninterrupted.
+// interval, checkpoint.h5 at the checkpoint intervals (of simulated and of wall time),
+// density.png of the last state. Where the schedule stands (io/checkpoint.hpp's
+// OutputProgress) goes into every checkpoint, so a restarted run carries on writing as if
+// uninterrupted.
 #include <chrono>
 #include <filesystem>
 #include <memory>
