@@ -13,11 +13,10 @@
 //
 // What it does not hold (a known limit, docs/method.md, "Particle motion"): the middle. The
 // exact flow keeps about one column's mass between the rarefactions' tails; here the innermost
-// columns end 0.144 m from the middle (observed), their particles moving with their cells' mean
-// velocity (eq. 45) rather than their centroids', and the empty middle goes to the Voronoi cells
-// of those two columns (V_ERR, eq. 46, about +190 %). Moving every generator with its cell's
-// centroid put particles back into the middle (L1 0.57 % instead of 1.12 %) but let a transverse
-// velocity of 2.5 % of the flow speed grow in its stretched cells.
+// columns end 0.144 m from the middle (observed) and the empty middle goes to the Voronoi cells
+// of those two columns (V_ERR, eq. 46, about +190 %). The second-order reconstruction empties
+// the innermost cells in the first 5 ms, before their pressure has slowed them; at first order
+// they come to rest 0.062 m from the middle, as the exact flow's fluid does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
