@@ -69,17 +69,7 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Simulation
              run.inflow),
       inflow_(run.inflow, domain),
       outflow_(domain),
-      plastic_work_(state.counters.plastic_work),
-      time_(state.counters.time),
-      last_dt_(state.counters.last_dt),
-      last_allowed_dt_(state.counters.last_allowed_dt),
-      steps_(state.counters.steps),
-      rebuilds_(state.counters.rebuilds),
-      steps_since_rebuild_(state.counters.steps_since_rebuild),
-      void_removed_(state.counters.void_removed),
-      void_added_(state.counters.void_added),
-      outflow_removed_(state.counters.outflow_removed),
-      boundary_flow_(state.counters.boundary_flow) {
+      counters_(std::move(state.counters)) {
   note_what_the_problem_has();
 }
 
@@ -92,17 +82,13 @@ void Simulation::note_what_the_problem_has() {
 }
 
 SimulationStateView Simulation::state() const {
-  return SimulationStateView{particles_, mesh_, points_,
-                             SimulationCounters{time_, last_dt_, last_allowed_dt_, plastic_work_,
-                                                steps_, rebuilds_, steps_since_rebuild_,
-                                                void_removed_, void_added_, outflow_removed_,
-                                                boundary_flow_}};
+  return SimulationStateView{particles_, mesh_, points_, counters_};
 }
 
 void Simulation::rebuild_mesh() {
   build_mesh();
-  ++rebuilds_;
-  steps_since_rebuild_ = 0;
+  ++counters_.rebuilds;
+  counters_.steps_since_rebuild = 0;
 }
 
 // Particles that crossed a periodic seam come back through the other side, then the mesh is
@@ -151,13 +137,14 @@ double Simulation::stable_timestep() {
     throw PhysicsError(fmt::format(
         "step {}, t = {:.6g} s: the stable timestep collapsed to {:.6g} s, {:.3g} of the run's "
         "largest ({:.6g} s; the limit is run.dt_collapse = {:.3g}); it is set by {}",
-        steps_ + 1, time_, dt, dt / largest_stable_dt_, largest_stable_dt_, run_.dt_collapse,
+        counters_.steps + 1, counters_.time, dt, dt / largest_stable_dt_, largest_stable_dt_,
+        run_.dt_collapse,
         describe_step_limit()));
   if (dt >= run_.dt_min) return dt;
   throw PhysicsError(fmt::format(
       "step {}, t = {:.6g} s: the stable timestep {:.6g} s fell below run.dt_min = {:.6g} s; "
       "it is set by {}",
-      steps_ + 1, time_, dt, run_.dt_min, describe_step_limit()));
+      counters_.steps + 1, counters_.time, dt, run_.dt_min, describe_step_limit()));
 }
 
 // The cell that limits the step: which particle and material, void or not, where, how its
@@ -205,8 +192,9 @@ double Simulation::step(double max_dt) {
   PhaseClock clock;
   update_signal_speed();
   double dt = stable_timestep();
-  if (steps_ == 0 && run_.dt_initial > 0.0) dt = std::min(dt, run_.dt_initial);
-  if (last_allowed_dt_ > 0.0) dt = std::min(dt, run_.dt_max_growth * last_allowed_dt_);
+  if (counters_.steps == 0 && run_.dt_initial > 0.0) dt = std::min(dt, run_.dt_initial);
+  if (counters_.last_allowed_dt > 0.0)
+    dt = std::min(dt, run_.dt_max_growth * counters_.last_allowed_dt);
   // A step cut short to land on an output or end time says nothing of the stable step: the
   // growth limit of the next one starts from the step the limits allowed (docs/method.md,
   // "Timestep").
@@ -214,7 +202,7 @@ double Simulation::step(double max_dt) {
   dt = std::min(dt, max_dt);
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw PhysicsError(fmt::format("the timestep became {} at step {}, t = {:.6g} s", dt,
-                                   steps_, time_));
+                                   counters_.steps, counters_.time));
   old_u_ = particles_.u;
   old_v_ = particles_.v;
   clock.lap(timings_.timestep);
@@ -222,7 +210,7 @@ double Simulation::step(double max_dt) {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces, void_has_waves());
     clock.lap(timings_.coupling);
     hydro_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_, particles_);
-    boundary_flow_.add_pressure_fluxes(dt, mesh_, *coordinates_, particles_,
+    counters_.boundary_flow.add_pressure_fluxes(dt, mesh_, *coordinates_, particles_,
                                        hydro_.face_pressure(), hydro_.face_velocity());
     clock.lap(timings_.hydro);
     generator_velocity(mesh_, points_, hydro_.face_velocity(), hydro_.face_velocity_right(),
@@ -231,14 +219,15 @@ double Simulation::step(double max_dt) {
     if (any_strength_) {
       deviatoric_.apply(dt, mesh_, points_, coupling_, *coordinates_, materials_,
                         hydro_.face_velocity(), hydro_.face_parted(), particles_);
-      boundary_flow_.add_traction_fluxes(dt, mesh_, *coordinates_, particles_,
+      counters_.boundary_flow.add_traction_fluxes(dt, mesh_, *coordinates_, particles_,
                                          deviatoric_.face_traction_x(),
                                          deviatoric_.face_traction_y(), deviatoric_.face_power());
-      plastic_work_ += deviatoric_.plastic_work();
+      counters_.plastic_work += deviatoric_.plastic_work();
       clock.lap(timings_.deviatoric);
     }
   } catch (const PhysicsError& e) {
-    throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_ + 1, time_ + dt, e.what()));
+    throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", counters_.steps + 1,
+                                   counters_.time + dt, e.what()));
   }
   update_equation_of_state(particles_, materials_);
   if (any_failure_) apply_tensile_failure(particles_, materials_);
@@ -246,26 +235,29 @@ double Simulation::step(double max_dt) {
   if (run_.void_control.motion == VoidMotion::kinematic)
     kinematic_void_.update_velocities(dt, mesh_, points_, *coordinates_, run_.inflow, particles_);
   move_particles(dt);
-  time_ += dt;
-  last_dt_ = dt;
-  last_allowed_dt_ = allowed_dt;
-  ++steps_;
+  counters_.time += dt;
+  counters_.last_dt = dt;
+  counters_.last_allowed_dt = allowed_dt;
+  ++counters_.steps;
   check_state();
   clock.lap(timings_.motion);
   // The mesh of the next level: convect the vertices, or rebuild (always after new inflow
   // layers, section 4.4, and after particles left through an outflow).
-  const std::size_t left = outflow_.remove_particles_at_sides(mesh_, particles_, boundary_flow_);
+  const std::size_t left =
+      outflow_.remove_particles_at_sides(mesh_, particles_, counters_.boundary_flow);
   if (particles_.size() == 0)
     throw PhysicsError(fmt::format(
         "step {}, t = {:.6g} s: every particle has left through the outflow sides; nothing is "
         "left to simulate (lower run.end_time)",
-        steps_, time_));
-  outflow_removed_ += static_cast<long>(left);
+        counters_.steps, counters_.time));
+  counters_.outflow_removed += static_cast<long>(left);
   const bool outflow_removed = left > 0;
-  const bool inflow_added = inflow_.add_layers(particles_, materials_, &boundary_flow_) > 0;
-  ++steps_since_rebuild_;
+  const bool inflow_added =
+      inflow_.add_layers(particles_, materials_, &counters_.boundary_flow) > 0;
+  ++counters_.steps_since_rebuild;
   clock.lap(timings_.boundaries);
-  bool rebuild = outflow_removed || inflow_added || steps_since_rebuild_ >= run_.mesh_rebuild_every;
+  bool rebuild = outflow_removed || inflow_added ||
+                 counters_.steps_since_rebuild >= run_.mesh_rebuild_every;
   if (!rebuild) {
     update_point_positions(particles_, mesh_, points_);
     // Kinematic void cells carry no fluxes: their faces with each other may invert between
@@ -286,12 +278,13 @@ double Simulation::step(double max_dt) {
       if (has_void_) {
         const VoidPopulationChange change =
             void_population_.adjust(mesh_, points_, *coordinates_, run_.void_control, particles_);
-        void_removed_ += change.removed;
-        void_added_ += change.added;
+        counters_.void_removed += change.removed;
+        counters_.void_added += change.added;
         if (change.any()) build_mesh();
       }
     } catch (const PhysicsError& e) {
-      throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", steps_, time_, e.what()));
+      throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", counters_.steps,
+                                     counters_.time, e.what()));
     }
     clock.lap(timings_.mesh_rebuild);
   }
@@ -371,7 +364,7 @@ void Simulation::check_state() const {
       "non-physical state: mass {:.6g} kg/m, density {:.6g} kg/m^3, internal energy {:.6g} "
       "J/kg, velocity "
       "({:.6g}, {:.6g}) m/s",
-      steps_, time_, i, materials_[particles_.material[i]].name, particles_.x[i],
+      counters_.steps, counters_.time, i, materials_[particles_.material[i]].name, particles_.x[i],
       particles_.y[i], particles_.mass[i], particles_.density[i],
       particles_.internal_energy[i], particles_.u[i], particles_.v[i]));
 }

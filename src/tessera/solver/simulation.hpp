@@ -59,19 +59,19 @@ class Simulation {
   // next step), the counters copied.
   SimulationStateView state() const;
 
-  double time() const { return time_; }
-  long step_count() const { return steps_; }
-  long rebuild_count() const { return rebuilds_; }
+  double time() const { return counters_.time; }
+  long step_count() const { return counters_.steps; }
+  long rebuild_count() const { return counters_.rebuilds; }
   // Plastic work done since the start [J per metre of depth]; it is part of the internal energy.
-  double plastic_work() const { return plastic_work_; }
-  double last_dt() const { return last_dt_; }
+  double plastic_work() const { return counters_.plastic_work; }
+  double last_dt() const { return counters_.last_dt; }
   // Void particles removed and added since the start (solver/void_population.hpp).
-  long void_removed() const { return void_removed_; }
-  long void_added() const { return void_added_; }
+  long void_removed() const { return counters_.void_removed; }
+  long void_added() const { return counters_.void_added; }
   // Particles (void or not) that have left through outflow sides since the start.
-  long outflow_removed() const { return outflow_removed_; }
+  long outflow_removed() const { return counters_.outflow_removed; }
   // What the materials have lost through each side since the start (solver/boundary_flow.hpp).
-  const BoundaryFlow& boundary_flow() const { return boundary_flow_; }
+  const BoundaryFlow& boundary_flow() const { return counters_.boundary_flow; }
   const Particles& particles() const { return particles_; }
   const Mesh& mesh() const { return mesh_; }
   const PointPositions& points() const { return points_; }
@@ -124,16 +124,7 @@ class Simulation {
   int limiting_material_ = -1;        // its material (-1 before the first step)
   bool limiting_is_void_ = false;
   double largest_stable_dt_ = 0.0;    // the largest CFL step so far (run.dt_collapse)
-  double plastic_work_ = 0.0;
-  double time_ = 0.0;
-  double last_dt_ = 0.0;
-  double last_allowed_dt_ = 0.0;  // the last step before an output time cut it short
-  long steps_ = 0;
-  long rebuilds_ = 0;
-  int steps_since_rebuild_ = 0;
-  long void_removed_ = 0, void_added_ = 0;
-  long outflow_removed_ = 0;
-  BoundaryFlow boundary_flow_;
+  SimulationCounters counters_;  // the clock, the step and void counts, the boundary flow
   StepTimings timings_;
 };
 
