@@ -35,19 +35,19 @@ sanitize: deps
 bench: build
 	$(BUILD)/tessera_bench
 
-# The paper's three problems in full (about 22 min), then docs/validation.md from them. A
+# The paper's three problems in full (about 30 min), then docs/validation.md from them. A
 # script whose run fails still writes its section (the failure said in it), and the next goes on.
 validate: build
 	-validation/shell_collapse.py --run --report --tessera $(BUILD)/tessera
 	-validation/lv_impact.py --run --report --tessera $(BUILD)/tessera
-	-validation/hv_impact.py --run --report --tessera $(BUILD)/tessera
+	-validation/hv_impact.py --run --report --resolutions 0.5 1.33 --tessera $(BUILD)/tessera
 	validation/report.py
 
 # docs/validation.md from the runs already in out/ (the scripts' --report without --run).
 report:
 	-validation/shell_collapse.py --report
 	-validation/lv_impact.py --report
-	-validation/hv_impact.py --report
+	-validation/hv_impact.py --report --resolutions 0.5 1.33
 	validation/report.py
 
 clean:

@@ -2,6 +2,7 @@
 """High-velocity impacts (Howell & Ball 2002, section 4.4): our runs beside the paper.
 
     validation/hv_impact.py [--run] [--case al|steel|both] [--out DIR] [--report]
+                            [--resolutions R [R ...]]
 
 --run runs `build/tessera run examples/hv_impact_<case>.toml -o DIR/<case>` first (about
 20-25 min each on one core; one thread unless --threads says otherwise); with --report, a run
@@ -20,7 +21,10 @@ contours and the material interfaces (`tessera render --field pressure --contour
 the materials (`--field material`) at 1, 2, ..., 8 us (--times: others), the pressure on one colour scale
 (-20 to 30 GPa, beyond which the end colours): one picture per time in
 DIR/figures/<case>/ and the eight together in DIR/figures/fig12_al_pressure.png,
-fig12_al_material.png (fig14_steel_* for steel). --report also writes the markdown section
+fig12_al_material.png (fig14_steel_* for steel). --resolutions runs each case again to 2 us
+with every lattice spacing of its deck (regions and inflow) divided by R (R = 0.5: half the
+paper's resolution in each direction) into DIR/<case>_resolution_<R>/ and prints and reports
+the figures of 1 and 2 us at each resolution beside the full run's. --report also writes the markdown section
 DIR/report.md, the cases not run listed as such (validation/report.py assembles
 docs/validation.md).
 """
@@ -218,6 +222,68 @@ def run_case(case, out, tessera, threads, sets):
         raise Failure(f"{case}: tessera exited with status {status}; see {out / 'run.log'}")
 
 
+STUDY_END = 2e-6  # s: the resolution study's runs end after the figures of 1 and 2 us
+
+
+def resolution_sets(case, resolution):
+    """--set overrides that divide every lattice spacing of the case's deck by the resolution."""
+    deck = tomllib.load(open(ROOT / "examples" / f"hv_impact_{case}.toml", "rb"))
+    sets = []
+    for table in ("region", "inflow"):
+        for i, entry in enumerate(deck.get(table, [])):
+            if "spacing" in entry:
+                sets.append(f"{table}[{i}].spacing={entry['spacing'] / resolution!r}")
+    return sets + [f"run.end_time={STUDY_END!r}"]
+
+
+def study_out(base, case, resolution):
+    return base / f"{case}_resolution_{resolution:g}"
+
+
+def material_particles(out):
+    """The number of material particles at the start (the first snapshot)."""
+    with h5py.File(sorted(out.glob("snapshot_*.h5"))[0], "r") as f:
+        return int((f["/fields/is_void"][...] == 0).sum())
+
+
+def early_quantities(case):
+    """The figures of 1 and 2 us for the case: what the resolution study compares."""
+    return [q for q in QUANTITIES if case in q[4] and q[0].split("_")[-2] in ("1us", "2us")]
+
+
+def print_study(case, rows):
+    print(f"== {CASES[case]['title']}: resolution study (figures of 1 and 2 us)")
+    for resolution, particles, ours in rows:
+        text = f"  resolution {resolution:g} ({particles:,} material particles):"
+        for key, label, unit, *_ in early_quantities(case):
+            text += f"  {label} {shown(ours[key]).strip()} {unit}"
+        print(text)
+
+
+def study_section(case, rows, ref, paper_particles):
+    """The markdown table of the resolution study and a sentence on how the figures move."""
+    quantities = early_quantities(case)
+    header = ["resolution (of the paper's)", "material particles"] + [f"{label} ({unit})" for _, label, unit, *_ in quantities]
+    table = [[f"{r:g}", f"{n:,}"] + [reportlib.number(ours[key]) for key, *_ in quantities] for r, n, ours in rows]
+    table.append(["paper", f"{paper_particles:,}"] + [paper_values(ref, paper_key)[0] for _, _, _, paper_key, _ in quantities])
+    lines = [f"Resolution study, {CASES[case]['title']} (`--resolutions`: every lattice spacing of the deck "
+             "divided by the resolution, run to 2 us; resolution 1 is the run above):", "", reportlib.table(header, table), ""]
+    parts = []
+    for key, label, unit, paper_key, _ in quantities:
+        fl = paper_values(ref, paper_key)[0]
+        measured = [row for row in rows if row[2][key] is not None]
+        if fl is None or not measured:
+            continue
+        finest = max(measured, key=lambda row: row[0])
+        nearest = min(measured, key=lambda row: abs(row[2][key] - fl))
+        parts.append(f"{label}: {reportlib.relative_pct(finest[2][key], fl):+.1f} % from the paper's at our finest "
+                     f"resolution ({finest[0]:g}); nearest the paper's at resolution {nearest[0]:g} "
+                     f"({reportlib.number(nearest[2][key])} {unit})")
+    if parts:
+        lines += ["Against the paper: " + "; ".join(parts) + ".", ""]
+    return lines
+
+
 def render(tessera, snapshot, field, png, contours=None, colour_range=None):
     command = [str(tessera), "render", str(snapshot), "--field", field, "--width", str(PANEL_WIDTH), "-o", str(png)]
     if contours:
@@ -348,7 +414,7 @@ def print_case(case, out, ours, ref):
         print(f"  {key}: {value}")
 
 
-def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_US):
+def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_US, studies=None):
     lines = ["## High-velocity impacts (section 4.4, Figs. 12 and 14)", ""]
     setup = paper["setup"]
     lines.append("`validation/hv_impact.py --run --report` runs `examples/hv_impact_al.toml` and "
@@ -405,6 +471,8 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
             sentence += ("; " if close or far else "") + (f"not reached (the run ends at {ours['end_us']:.3g} us): "
                                                           + "; ".join(unreached))
         lines += [sentence + ".", ""]
+        if studies and studies.get(case):
+            lines += study_section(case, studies[case], ref, setup["projectile_particles"] + setup["target_particles"])
         if ours.get("core_where"):
             t, behind, y = ours["core_where"]
             lines += [f"The projectile's largest pressure from 3 us on is at {t:g} us, {behind:.2f} mm from "
@@ -434,11 +502,16 @@ def main():
                         help="the pictures' times, us (default 1 2 ... 8, as Figs. 12 and 14)")
     parser.add_argument("--report", action="store_true",
                         help="also write the markdown section DIR/report.md (cases not run are listed as such)")
+    parser.add_argument("--resolutions", type=float, nargs="+", default=[],
+                        help="also run each case to 2 us with its spacings divided by each R (0.5: half the paper's)")
     args = parser.parse_args()
+    if any(not r > 0 for r in args.resolutions):
+        parser.error("--resolutions: each resolution must be > 0")
     paper = tomllib.load(open(ROOT / "validation" / "paper_numbers_hv_impact.toml", "rb"))
     cases = ["al", "steel"] if args.case == "both" else [args.case]
     base = pathlib.Path(args.out)
     done, missing, figures, failed = [], [], {}, False
+    studies = {}
     if args.report and (base / "report.md").exists():
         (base / "report.md").unlink()  # never leave an earlier section for report.py to take
     try:
@@ -462,11 +535,30 @@ def main():
                 for path in figures[case]:
                     print(f"  wrote {path}")
             done.append((case, out, ours))
+            rows = [(1.0, material_particles(out), ours)] if args.resolutions else []
+            for resolution in args.resolutions:
+                study = study_out(base, case, resolution)
+                if args.run:
+                    try:
+                        run_case(case, study, args.tessera, args.threads,
+                                 args.set + resolution_sets(case, resolution))
+                    except Failure as e:
+                        if not args.report:
+                            raise
+                        print(f"hv_impact.py: {e}", file=sys.stderr)
+                        failed = True
+                        continue
+                if (study / "probes.csv").exists():
+                    rows.append((resolution, material_particles(study), measure(study)))
+            if len(rows) > 1:
+                rows.sort(key=lambda row: row[0])
+                print_study(case, rows)
+                studies[case] = rows
         if args.report:
             missing += [c for c in CASES if c not in cases]
             base.mkdir(parents=True, exist_ok=True)
             section = base / "report.md"
-            section.write_text(report_section(paper, done, missing, figures, base, args.times))
+            section.write_text(report_section(paper, done, missing, figures, base, args.times, studies))
             print(f"  wrote {section}")
         if failed:
             return 3

@@ -5,7 +5,8 @@
 //    time, the radii as the median over that oscillation, sigma, Figs. 3-5 and the section;
 //  - validation/hv_impact.py runs the aluminium impact for its first 0.04 us (44 steps, a few
 //    seconds) and draws its Fig. 12 at 0.01-0.04 us: the figures of 1, 2 and 8 us are not
-//    reached and must say so, and the steel case is listed as not run;
+//    reached and must say so, and the steel case is listed as not run; its resolution study
+//    runs the deck at a quarter of the paper's resolution (411 material particles) to 2 us;
 //  - validation/report.py assembles the two sections with the low-velocity impact's missing:
 //    pictures copied beside the document, links rewritten, what was not run listed;
 //  - a run that fails is reported as failed (the steel impact stopped at its first step).
@@ -182,15 +183,25 @@ TEST(ValidationReport, HighVelocityScriptReportsAShortRunHonestly) {
   const Outcome r = script(dir, kSource + "/validation/hv_impact.py --run --case al --out " +
                                     (dir / "hv").string() + " --tessera " + TESSERA_BINARY +
                                     " --set run.end_time=4e-8 --set output.snapshot_interval=1e-8"
-                                    " --times 0.01 0.02 0.03 0.04 --report");
+                                    " --times 0.01 0.02 0.03 0.04 --resolutions 0.25 --report");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_HAS(r.out, "the run ends at 0.04 us");
+  // The resolution study: the deck again with every spacing four times larger, to 2 us, so it
+  // has the figures of 1 and 2 us that the short run above does not.
+  EXPECT_HAS(r.out, "resolution study (figures of 1 and 2 us)");
+  EXPECT_TRUE(fs::exists(dir / "hv" / "al_resolution_0.25" / "probes.csv"));
   EXPECT_HAS(r.out, "(not reached)");
   const std::string section = slurp(dir / "hv" / "report.md");
   EXPECT_HAS(section, "## High-velocity impacts");
   EXPECT_HAS(section, "| advance through the plate, 8 us (mm) | - | 20.5 | 21.9 |");
   EXPECT_HAS(section, "not reached (the run ends at 0.04 us)");
   EXPECT_HAS(section, "steel on aluminium: **not run yet**");
+  EXPECT_HAS(section, "| resolution (of the paper's) | material particles | pressure at the projectile's "
+                      "centre, 1 us (GPa) | lowest pressure in the materials, 2 us (GPa) |");
+  EXPECT_HAS(section, "| 0.25 | 411 | 18.");  // measured at 1 us, unlike the full run's row
+  EXPECT_HAS(section, "| 1 | 7,014 | - | - |");
+  EXPECT_HAS(section, "| paper | 7,005 | 18.6 | -15.9 |");
+  EXPECT_HAS(section, "Against the paper: pressure at the projectile's centre, 1 us: ");
   EXPECT_HAS(section, "](figures/fig12_al_pressure.png)");
   EXPECT_TRUE(is_png(dir / "hv" / "figures" / "fig12_al_pressure.png"));
   EXPECT_TRUE(is_png(dir / "hv" / "figures" / "fig12_al_material.png"));
