@@ -21,10 +21,10 @@ contours and the material interfaces (`tessera render --field pressure --contour
 the materials (`--field material`) at 1, 2, ..., 8 us (--times: others), the pressure on one colour scale
 (-20 to 30 GPa, beyond which the end colours): one picture per time in
 DIR/figures/<case>/ and the eight together in DIR/figures/fig12_al_pressure.png,
-fig12_al_material.png (fig14_steel_* for steel). --resolutions runs each case again to 2 us
+fig12_al_material.png (fig14_steel_* for steel). --resolutions runs each case again to 3 us
 with every lattice spacing of its deck (regions and inflow) divided by R (R = 0.5: half the
 paper's resolution in each direction) into DIR/<case>_resolution_<R>/ and prints and reports
-the figures of 1 and 2 us at each resolution beside the full run's. --report also writes the markdown section
+the figures of 1, 2 and 3 us at each resolution beside the full run's. --report also writes the markdown section
 DIR/report.md, the cases not run listed as such (validation/report.py assembles
 docs/validation.md).
 """
@@ -159,6 +159,10 @@ def measure(out):
                 best = (f["pressure"][i], f["time"], f["x"][i] - rear, f["y"][i])
         result["core_max_pressure_3to8us_GPa"] = best[0] / 1e9
         result["core_where"] = (best[1] * 1e6, best[2] * 1e3, best[3] * 1e3)
+    f = at_time(out, 3e-6)
+    if f is not None:  # the wave reflected from the projectile's rear focuses on the axis
+        projectile = (f["material"] == 0) & (f["is_void"] == 0)
+        result["core_max_pressure_3us_GPa"] = f["pressure"][projectile].max() / 1e9
     f = at_time(out, 2e-6)
     if f is not None:
         result["min_pressure_2us_GPa"] = f["pressure"][f["is_void"] == 0].min() / 1e9
@@ -222,7 +226,7 @@ def run_case(case, out, tessera, threads, sets):
         raise Failure(f"{case}: tessera exited with status {status}; see {out / 'run.log'}")
 
 
-STUDY_END = 2e-6  # s: the resolution study's runs end after the figures of 1 and 2 us
+STUDY_END = 3e-6  # s: the resolution study's runs end after the figures of 1, 2 and 3 us
 
 
 def resolution_sets(case, resolution):
@@ -247,12 +251,12 @@ def material_particles(out):
 
 
 def early_quantities(case):
-    """The figures of 1 and 2 us for the case: what the resolution study compares."""
-    return [q for q in QUANTITIES if case in q[4] and q[0].split("_")[-2] in ("1us", "2us")]
+    """The figures of 1, 2 and 3 us for the case: what the resolution study compares."""
+    return [q for q in QUANTITIES if case in q[4] and q[0].split("_")[-2] in ("1us", "2us", "3us")]
 
 
 def print_study(case, rows):
-    print(f"== {CASES[case]['title']}: resolution study (figures of 1 and 2 us)")
+    print(f"== {CASES[case]['title']}: resolution study (figures of 1, 2 and 3 us)")
     for resolution, particles, ours in rows:
         text = f"  resolution {resolution:g} ({particles:,} material particles):"
         for key, label, unit, *_ in early_quantities(case):
@@ -267,7 +271,7 @@ def study_section(case, rows, ref, paper_particles):
     table = [[f"{r:g}", f"{n:,}"] + [reportlib.number(ours[key]) for key, *_ in quantities] for r, n, ours in rows]
     table.append(["paper", f"{paper_particles:,}"] + [paper_values(ref, paper_key)[0] for _, _, _, paper_key, _ in quantities])
     lines = [f"Resolution study, {CASES[case]['title']} (`--resolutions`: every lattice spacing of the deck "
-             "divided by the resolution, run to 2 us; resolution 1 is the run above):", "", reportlib.table(header, table), ""]
+             "divided by the resolution, run to 3 us; resolution 1 is the run above):", "", reportlib.table(header, table), ""]
     parts = []
     for key, label, unit, paper_key, _ in quantities:
         fl = paper_values(ref, paper_key)[0]
@@ -375,6 +379,8 @@ QUANTITIES = [  # key, label, unit, paper key, cases
     ("interface_tension_x_1us_GPa", "largest tension sigma_x = -p + s_xx at the interface, 1 us", "GPa",
      "interface_tension_x_1us_GPa", ("steel",)),
     ("core_max_pressure_3to8us_GPa", "largest pressure in the projectile, 3-8 us (the focused core)", "GPa",
+     "core_max_pressure_3to8us_GPa", ("steel",)),
+    ("core_max_pressure_3us_GPa", "largest pressure in the projectile, 3 us (the focus)", "GPa",
      "core_max_pressure_3to8us_GPa", ("steel",)),
     ("penetration_8us_mm", "advance through the plate, 8 us", "mm", "penetration_8us_mm", ("al", "steel")),
     ("hole_width_8us_mm", "hole width, 8 us", "mm", "hole_width_8us_mm", ("al", "steel")),
@@ -503,7 +509,7 @@ def main():
     parser.add_argument("--report", action="store_true",
                         help="also write the markdown section DIR/report.md (cases not run are listed as such)")
     parser.add_argument("--resolutions", type=float, nargs="+", default=[],
-                        help="also run each case to 2 us with its spacings divided by each R (0.5: half the paper's)")
+                        help="also run each case to 3 us with its spacings divided by each R (0.5: half the paper's)")
     args = parser.parse_args()
     if any(not r > 0 for r in args.resolutions):
         parser.error("--resolutions: each resolution must be > 0")

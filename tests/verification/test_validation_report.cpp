@@ -6,7 +6,7 @@
 //  - validation/hv_impact.py runs the aluminium impact for its first 0.04 us (44 steps, a few
 //    seconds) and draws its Fig. 12 at 0.01-0.04 us: the figures of 1, 2 and 8 us are not
 //    reached and must say so, and the steel case is listed as not run; its resolution study
-//    runs the deck at a quarter of the paper's resolution (411 material particles) to 2 us;
+//    runs the deck at a quarter of the paper's resolution (411 material particles) to 3 us;
 //  - validation/report.py assembles the two sections with the low-velocity impact's missing:
 //    pictures copied beside the document, links rewritten, what was not run listed;
 //  - a run that fails is reported as failed (the steel impact stopped at its first step).
@@ -186,9 +186,10 @@ TEST(ValidationReport, HighVelocityScriptReportsAShortRunHonestly) {
                                     " --times 0.01 0.02 0.03 0.04 --resolutions 0.25 --report");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_HAS(r.out, "the run ends at 0.04 us");
-  // The resolution study: the deck again with every spacing four times larger, to 2 us, so it
-  // has the figures of 1 and 2 us that the short run above does not.
-  EXPECT_HAS(r.out, "resolution study (figures of 1 and 2 us)");
+  // The resolution study: the deck again with every spacing four times larger, to 3 us, so it
+  // has the figures of 1 and 2 us that the short run above does not (the aluminium case has
+  // none of 3 us: that is the steel projectile's focus).
+  EXPECT_HAS(r.out, "resolution study (figures of 1, 2 and 3 us)");
   EXPECT_TRUE(fs::exists(dir / "hv" / "al_resolution_0.25" / "probes.csv"));
   EXPECT_HAS(r.out, "(not reached)");
   const std::string section = slurp(dir / "hv" / "report.md");

@@ -203,8 +203,7 @@ double Simulation::step(double max_dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw PhysicsError(fmt::format("the timestep became {} at step {}, t = {:.6g} s", dt,
                                    counters_.steps, counters_.time));
-  old_u_ = particles_.u;
-  old_v_ = particles_.v;
+  keep_level_n_velocities();
   clock.lap(timings_.timestep);
   try {
     coupling_.prepare(mesh_, points_, particles_, run_.frictionless_interfaces, void_has_waves());
@@ -289,6 +288,18 @@ double Simulation::step(double max_dt) {
     clock.lap(timings_.mesh_rebuild);
   }
   return dt;
+}
+
+// u^n, v^n for the particle motion of eq. (45), in threads (a plain copy is serial).
+void Simulation::keep_level_n_velocities() {
+  const auto n = static_cast<long>(particles_.size());
+  old_u_.resize(n);
+  old_v_.resize(n);
+#pragma omp parallel for schedule(guided)
+  for (long i = 0; i < n; ++i) {
+    old_u_[i] = particles_.u[i];
+    old_v_[i] = particles_.v[i];
+  }
 }
 
 // eq. (45), x^{n+1} = x^n + dt (w^n + w^{n+1}) / 2, with w^n the particle's velocity at level n,

@@ -94,6 +94,7 @@ class Simulation {
   void note_what_the_problem_has();  // any_strength_, any_failure_, has_void_
   void rebuild_mesh();
   void build_mesh();
+  void keep_level_n_velocities();
   void move_particles(double dt);
   void check_state() const;
   void update_signal_speed();
