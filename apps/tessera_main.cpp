@@ -59,15 +59,30 @@ std::string continue_command(const std::string& deck, const fs::path& directory,
   return command + " --restart " + shell_quoted(checkpoint.string());
 }
 
+// Where the wall time went: each phase of the step in step order (solver/step_timings.hpp),
+// then what the step does not count (outputs, set-up).
+std::string phase_times(const RunSummary& s) {
+  const StepTimings& t = s.timings;
+  return fmt::format(
+      "      wall time by phase [s]: timestep {:.3g}, face classes and gradient weights {:.3g}, "
+      "hydro {:.3g}, deviatoric {:.3g}, equation of state {:.3g}, motion {:.3g}, inflow and "
+      "outflow {:.3g}, convected mesh {:.3g}, rebuilds {:.3g} ({} meshes built, {} afresh); "
+      "outputs and set-up {:.3g}\n",
+      t.timestep, t.coupling, t.hydro, t.deviatoric, t.thermodynamics, t.motion, t.boundaries,
+      t.mesh_motion, t.mesh_rebuild, t.mesh_builds, t.fresh_triangulations,
+      std::max(0.0, s.wall_seconds - t.total()));
+}
+
 // The run's summary: steps, rebuilds, wall time, particle-steps per second, the energy and mass
-// balance, void and outflow particles, where the outputs are. `how`: "done" or "failed".
+// balance, void and outflow particles, where the wall time went, where the outputs are. `how`:
+// "done" or "failed".
 void print_summary(std::ostream& out, const std::string& how, const RunSummary& s,
                    const fs::path& directory) {
   out << fmt::format(
       "{}: {} steps, {} mesh rebuilds, t = {:.6g} s, {:.2f} s wall, {:.3g} particle-steps/s\n"
       "      total energy change {:.3e} (relative), mass change {:.3e}, largest surface "
       "volumetric error {:.3e}\n"
-      "{}{}"
+      "{}{}{}"
       "      outputs in {}\n",
       how, s.steps, s.rebuilds, s.time, s.wall_seconds,
       s.wall_seconds > 0 ? static_cast<double>(s.particle_steps) / s.wall_seconds : 0.0,
@@ -81,7 +96,7 @@ void print_summary(std::ostream& out, const std::string& how, const RunSummary& 
                         "changes above)\n",
                         s.outflow_removed)
           : std::string(),
-      directory.string());
+      phase_times(s), directory.string());
 }
 
 int run_command(const std::string& deck, const std::string& output,

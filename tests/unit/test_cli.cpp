@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -309,6 +310,36 @@ TEST(Cli, ProgressLinesOnStderrAndSummaryOnStdout) {
   for (const char* words : {"steps", "mesh rebuilds", "particle-steps/s", "total energy change",
                             "largest surface volumetric error"})
     EXPECT_NE(r.out.find(words), std::string::npos) << words << "\n" << r.out;
+}
+
+// The summary's wall time by phase: every phase's seconds, non-negative, adding up (with the
+// outputs and set-up) to the run's wall time as printed, and at least one mesh built per
+// rebuild.
+TEST(Cli, SummarySaysWhereTheWallTimeWent) {
+  const Result r = tessera("run " + kSod + " -o " + scratch("phases").string() +
+                           " --set run.end_time=0.02 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::smatch done, phases;
+  ASSERT_TRUE(std::regex_search(r.out, done, std::regex(R"((\d+) mesh rebuilds.*?([\d.]+) s wall)")))
+      << r.out;
+  const std::string numbers = R"(([\d.e+-]+))";
+  const std::regex phase_line(
+      "wall time by phase \\[s\\]: timestep " + numbers + ", face classes and gradient weights " +
+      numbers + ", hydro " + numbers + ", deviatoric " + numbers + ", equation of state " + numbers +
+      ", motion " + numbers + ", inflow and outflow " + numbers + ", convected mesh " + numbers +
+      ", rebuilds " + numbers + " \\((\\d+) meshes built, (\\d+) afresh\\); outputs and set-up " +
+      numbers);
+  ASSERT_TRUE(std::regex_search(r.out, phases, phase_line)) << r.out;
+  double sum = 0.0;
+  for (int k : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12}) {
+    const double seconds = std::stod(phases[k].str());
+    EXPECT_GE(seconds, 0.0) << k;
+    sum += seconds;
+  }
+  const double wall = std::stod(done[2].str());
+  EXPECT_NEAR(sum, wall, 0.01 * wall + 0.05);  // each figure printed to 3 digits
+  EXPECT_GE(std::stol(phases[10].str()), std::stol(done[1].str()));
+  EXPECT_GE(std::stol(phases[10].str()), std::stol(phases[11].str()));
 }
 
 }  // namespace

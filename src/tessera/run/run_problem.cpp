@@ -96,6 +96,7 @@ RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long
   summary.relative_mass_error =
       (final.mass + flow.total_mass() - progress.initial_mass) / progress.initial_mass;
   summary.largest_surface_volume_error = progress.largest_surface_volume_error;
+  summary.timings = sim.timings();
   return summary;
 }
 

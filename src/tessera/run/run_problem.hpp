@@ -10,6 +10,7 @@
 
 #include "tessera/core/error.hpp"
 #include "tessera/problem/problem.hpp"
+#include "tessera/solver/step_timings.hpp"
 
 namespace tessera {
 
@@ -32,6 +33,7 @@ struct RunSummary {
   double largest_surface_volume_error = 0.0;  // over the history rows of the whole run
   long void_removed = 0, void_added = 0;       // void particles, since t = 0
   int stop_signal = 0;  // SIGINT or SIGTERM when the run was asked to stop early, else 0
+  StepTimings timings;  // wall time in each phase of the step, this invocation
 };
 
 // A run that went non-physical (status 3): the error, and the summary of the run up to it.
