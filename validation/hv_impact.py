@@ -278,11 +278,17 @@ def study_section(case, rows, ref, paper_particles):
         measured = [row for row in rows if row[2][key] is not None]
         if fl is None or not measured:
             continue
-        finest = max(measured, key=lambda row: row[0])
+        by_resolution = sorted(measured, key=lambda row: row[0])
+        finest = by_resolution[-1]
         nearest = min(measured, key=lambda row: abs(row[2][key] - fl))
-        parts.append(f"{label}: {reportlib.relative_pct(finest[2][key], fl):+.1f} % from the paper's at our finest "
-                     f"resolution ({finest[0]:g}); nearest the paper's at resolution {nearest[0]:g} "
-                     f"({reportlib.number(nearest[2][key])} {unit})")
+        part = (f"{label}: {reportlib.relative_pct(finest[2][key], fl):+.1f} % from the paper's at our finest "
+                f"resolution ({finest[0]:g}); nearest the paper's at resolution {nearest[0]:g} "
+                f"({reportlib.number(nearest[2][key])} {unit})")
+        if len(by_resolution) > 1:  # how far our own answer still moves
+            coarser = by_resolution[-2]
+            part += (f"; {reportlib.relative_pct(finest[2][key], coarser[2][key]):+.1f} % from resolution "
+                     f"{coarser[0]:g} to {finest[0]:g}")
+        parts.append(part)
     if parts:
         lines += ["Against the paper: " + "; ".join(parts) + ".", ""]
     return lines
