@@ -15,7 +15,8 @@ paper's figures (validation/paper_numbers_hv_impact.toml):
     plate's initial front face (x = 20 mm), the projectile's thickness in x (the extent of its
     particles within 1 mm of the axis, so that ejecta do not count), and the hole's width: the gap in y between the plate's material above and below
     the axis, among plate particles within 4 mm of the plate's initial position;
-  - the void particles removed and added, the steps and the wall time (from the run's log);
+  - the void particles removed and added, the steps, the rebuilds and the meshes they built
+    and their share of the wall time (from the run's log), the timestep (from history.csv);
 and draws, as the paper's Figs. 12 (aluminium) and 14 (steel), the pressure with 1 GPa
 contours and the material interfaces (`tessera render --field pressure --contours 1e9`) and
 the materials (`--field material`) at 1, 2, ..., 8 us (--times: others), the pressure on one colour scale
@@ -207,6 +208,17 @@ def log_figures(out):
     m = re.search(r"total energy change ([-+.\deE]+) \(relative\)", text)
     if m:
         figures["energy_change"] = float(m.group(1))
+    m = re.search(r"(\d+) mesh rebuilds", text)
+    if m:
+        figures["rebuilds"] = int(m.group(1))
+    m = re.search(r"rebuilds ([\d.e+-]+) \((\d+) meshes built", text)
+    if m:
+        figures["rebuild_s"], figures["meshes_built"] = float(m.group(1)), int(m.group(2))
+    history = out / "history.csv"
+    if history.exists():
+        dt = np.array([float(r["dt"]) for r in csv.DictReader(open(history)) if float(r["dt"]) > 0])
+        if dt.size:
+            figures["dt_median_ns"], figures["dt_p1_ns"] = np.median(dt) * 1e9, np.percentile(dt, 1) * 1e9
     return figures
 
 
@@ -446,6 +458,19 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
             extra.append(f"void particles {log['void_removed']:,} removed, {log['void_added']:,} added")
         if "energy_change" in log:
             extra.append(f"total energy change {log['energy_change']:.1e} (relative)")
+        if "rebuilds" in log:
+            rebuilt = f"{log['rebuilds']:,} mesh rebuilds"
+            if "meshes_built" in log:
+                rebuilt += f" ({log['meshes_built']:,} meshes built: a rebuild builds again after its void particles change"
+                if log.get("wall_s"):
+                    rebuilt += f"; {100 * log['rebuild_s'] / log['wall_s']:.0f} % of the wall time"
+                rebuilt += ")"
+            extra.append(rebuilt)
+        if "dt_median_ns" in log:
+            extra.append(f"timestep {log['dt_median_ns']:.2f} ns (median of the history rows; 1st percentile "
+                         f"{log['dt_p1_ns']:.2f} ns), the materials' own CFL step, 0.3 (2V/P) / (c_L + |du|), in "
+                         "every step: the kinematic void has no signal speed and never sets it (docs/method.md, "
+                         "\"Timestep\" and \"Void particles\")")
         lines.append(reportlib.run_line(f"{CASES[case]['title']} ({', '.join(extra)})", out))
     for case in missing:
         lines.append(f"- {CASES[case]['title']}: **not run yet** (`validation/hv_impact.py --run --case {case}`)")
