@@ -25,7 +25,8 @@ double clip_to_own_half(double face_value, double own, double other) {
 HydroFaceRules::HydroFaceRules(const Mesh& mesh, const PointPositions& points,
                                const Coordinates& coordinates, const MaterialTable& materials,
                                const Particles& particles, const ReconstructedFields& fields,
-                               const RiemannSolver& riemann, const VoidControl& void_control)
+                               const RiemannSolver& riemann, const VoidControl& void_control,
+                               std::span<const double> tension_limits)
     : mesh_(mesh),
       points_(points),
       cell_volume_(coordinates.cell_volume(mesh)),
@@ -33,7 +34,8 @@ HydroFaceRules::HydroFaceRules(const Mesh& mesh, const PointPositions& points,
       particles_(particles),
       fields_(fields),
       riemann_(riemann),
-      void_control_(void_control) {}
+      void_control_(void_control),
+      tension_limits_(tension_limits) {}
 
 // The state of point c (a cell, or the image of a cell across a periodic seam) extrapolated to
 // the midpoint of face f: its values at c, its particle's gradients (a translation leaves them
@@ -84,7 +86,7 @@ RiemannSide HydroFaceRules::piston_image(const RiemannSide& void_side,
 }
 
 double HydroFaceRules::tension_limit(int c) const {
-  return materials_[particles_.material[mesh_.particle_of(c)]].eos->min_pressure();
+  return tension_limits_[particles_.material[mesh_.particle_of(c)]];
 }
 
 FaceSolution HydroFaceRules::wall(std::size_t f, double wall_velocity) const {

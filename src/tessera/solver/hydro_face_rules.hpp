@@ -38,7 +38,7 @@ class HydroFaceRules {
   HydroFaceRules(const Mesh& mesh, const PointPositions& points, const Coordinates& coordinates,
                  const MaterialTable& materials, const Particles& particles,
                  const ReconstructedFields& fields, const RiemannSolver& riemann,
-                 const VoidControl& void_control);
+                 const VoidControl& void_control, std::span<const double> tension_limits);
 
   // A reflective wall, or an inflow aperture's piston, moving at wall_velocity along n: the
   // mirror image of the cell's state, so u* = wall_velocity (section 4.4).
@@ -71,6 +71,7 @@ class HydroFaceRules {
   const ReconstructedFields& fields_;
   const RiemannSolver& riemann_;
   const VoidControl& void_control_;
+  std::span<const double> tension_limits_;  // per material: its EOS's min_pressure()
 };
 
 }  // namespace tessera

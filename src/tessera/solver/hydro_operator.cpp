@@ -138,8 +138,10 @@ void HydroOperator::solve_faces(const Mesh& mesh, const PointPositions& points,
   for (auto* a : {&face_velocity_, &face_pressure_, &face_velocity_right_, &face_pressure_right_})
     a->resize(n_faces);
   face_parted_.resize(n_faces);
+  tension_limits_.resize(materials.size());
+  for (std::size_t m = 0; m < materials.size(); ++m) tension_limits_[m] = materials[m].eos->min_pressure();
   const HydroFaceRules rules(mesh, points, coordinates, materials, particles, fields_, *riemann_,
-                             void_control_);
+                             void_control_, tension_limits_);
   // The kinematic void has no hydrodynamics: faces between void cells carry nothing.
   const bool void_has_hydro = void_control_.motion == VoidMotion::paper;
 #pragma omp parallel for schedule(guided)

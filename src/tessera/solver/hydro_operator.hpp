@@ -69,6 +69,7 @@ class HydroOperator {
   std::vector<double> face_velocity_, face_pressure_;              // left cell's view
   std::vector<double> face_velocity_right_, face_pressure_right_;  // right cell's view
   std::vector<std::uint8_t> face_parted_;
+  std::vector<double> tension_limits_;  // per material, for the face rules
   HydroTimings timings_;
   std::vector<std::uint8_t> smooth_velocity_;  // per cell: bit 1 u, bit 2 v smooth (not limited)
 };
