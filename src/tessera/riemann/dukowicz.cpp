@@ -23,14 +23,17 @@ struct WaveCurve {
   double p_vertex;   // PLMIN (left), PRMIN (right)
 };
 
+// (One division per side: a / (2A) and rho a^2 / (4A) from the same reciprocal.)
 WaveCurve left_curve(const RiemannSide& s) {
   const double rho = s.density, a = s.sound_speed, A = s.hugoniot_slope;
-  return {rho * A, s.normal_velocity + a / (2.0 * A), s.pressure - rho * a * a / (4.0 * A)};
+  const double half_a_over_A = 0.5 * a / A;
+  return {rho * A, s.normal_velocity + half_a_over_A, s.pressure - 0.5 * rho * a * half_a_over_A};
 }
 
 WaveCurve right_curve(const RiemannSide& s) {
   const double rho = s.density, a = s.sound_speed, A = s.hugoniot_slope;
-  return {rho * A, s.normal_velocity - a / (2.0 * A), s.pressure - rho * a * a / (4.0 * A)};
+  const double half_a_over_A = 0.5 * a / A;
+  return {rho * A, s.normal_velocity - half_a_over_A, s.pressure - 0.5 * rho * a * half_a_over_A};
 }
 
 double left_pressure(const WaveCurve& c, double w) {
