@@ -17,8 +17,12 @@ double von_mises_stress(double s_xx, double s_yy, double s_xy) {
 
 double radial_return(YieldCriterion criterion, double yield_stress, double shear_modulus,
                      double& s_xx, double& s_yy, double& s_xy) {
-  const double norm = std::sqrt(deviator_norm_squared(criterion, s_xx, s_yy, s_xy));
+  const double norm_squared = deviator_norm_squared(criterion, s_xx, s_yy, s_xy);
   const double radius = std::sqrt(2.0 / 3.0) * yield_stress;
+  // Well inside the yield surface (most elastic cells), no square root is needed; the margin
+  // is far above round-off, so the test below decides every case as before.
+  if (norm_squared < (1.0 - 1e-9) * radius * radius) return 0.0;
+  const double norm = std::sqrt(norm_squared);
   if (norm <= radius) return 0.0;
   const double scale = radius / norm;  // eq. (44)
   s_xx *= scale;
