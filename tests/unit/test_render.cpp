@@ -244,6 +244,26 @@ TEST(ContourLines, LinearFieldGivesSegmentsOnTheLevelLines) {
   EXPECT_NEAR(length, expected, 1e-9);
 }
 
+// Round-off about a level is no structure: a region at rest whose values are 1e-13 of noise
+// about zero (the undisturbed target ahead of a wave) draws no line, while the field's real
+// levels beside it are drawn as before.
+TEST(ContourLines, RoundOffAboutALevelDrawsNoLine) {
+  const int nx = 10, ny = 4;
+  const CellPolygons cells = unit_squares(nx, ny);
+  std::vector<double> value;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      value.push_back(i < 5 ? 5.0 - i : ((i + j) % 2 ? 1e-13 : -1e-13));  // 5 ... 1, then noise
+  const auto segments = contour_segments(cells, value, 0.5);
+  ASSERT_FALSE(segments.empty());
+  for (const Segment& s : segments) EXPECT_LT(std::max(s.x0, s.x1), 5.5 + 1e-12);  // none in the noise
+  // Between the last real value (1 at x = 4.5) and the region at zero (x = 5.5) the level 0.5
+  // is drawn across the channel; nothing beyond (the region is all on level 0).
+  double reach = 0.0;
+  for (const Segment& s : segments) reach = std::max(reach, std::max(s.x0, s.x1));
+  EXPECT_GT(reach, 4.9);
+}
+
 TEST(ContourLines, VoidCellsTakePartInNoTriangle) {
   const CellPolygons cells = unit_squares(2, 2);
   const double nan = std::nan("");

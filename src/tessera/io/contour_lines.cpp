@@ -86,8 +86,17 @@ std::vector<Segment> contour_segments(const CellPolygons& cells, std::span<const
         "a contour interval of {:g} draws more than {} levels between {:g} and {:g}", interval,
         max_levels, lo, hi));
 
+  // A value within round-off of a level (1e-9 of the field's largest magnitude) is on it: a
+  // region at rest, whose stress is 1e-13 Pa of noise about zero, draws no line of its own
+  // (it drew a thicket of zigzags through the undisturbed target of the low-velocity impact).
+  const double round_off = 1e-9 * std::max(std::abs(lo), std::abs(hi));
+  const auto on_level = [&](double value) {
+    if (!std::isfinite(value)) return value;
+    const double level = interval * std::round(value / interval);
+    return std::abs(value - level) <= round_off ? level : value;
+  };
   std::vector<Node> nodes;
-  for (std::size_t c = 0; c < cells.n_cells(); ++c) nodes.push_back(centroid(cells, c, values[c]));
+  for (std::size_t c = 0; c < cells.n_cells(); ++c) nodes.push_back(centroid(cells, c, on_level(values[c])));
   const CellsAroundVertices around = cells_around_vertices(cells);
   std::vector<Segment> segments;
   std::vector<int> ring;
