@@ -133,6 +133,11 @@ def at_time(out, time):
     return fields(found[1]) if found else None
 
 
+def projectile_max_pressure(f):
+    """The largest pressure in the projectile's material particles of a snapshot [Pa]."""
+    return f["pressure"][(f["material"] == 0) & (f["is_void"] == 0)].max()
+
+
 def measure(out):
     """Our figures; a figure whose time the run did not reach is None."""
     if not (out / "probes.csv").exists():
@@ -143,8 +148,7 @@ def measure(out):
         result["centre_pressure_1us_GPa"] = p1 / 1e9
     f = at_time(out, 1e-6)
     if f is not None:
-        projectile = (f["material"] == 0) & (f["is_void"] == 0)
-        result["max_pressure_1us_GPa"] = f["pressure"][projectile].max() / 1e9
+        result["max_pressure_1us_GPa"] = projectile_max_pressure(f) / 1e9
         interface = interface_cells(f)
         if interface.size:
             result["interface_min_pressure_1us_GPa"] = f["pressure"][interface].min() / 1e9
@@ -162,8 +166,7 @@ def measure(out):
         result["core_where"] = (best[1] * 1e6, best[2] * 1e3, best[3] * 1e3)
     f = at_time(out, 3e-6)
     if f is not None:  # the wave reflected from the projectile's rear focuses on the axis
-        projectile = (f["material"] == 0) & (f["is_void"] == 0)
-        result["core_max_pressure_3us_GPa"] = f["pressure"][projectile].max() / 1e9
+        result["core_max_pressure_3us_GPa"] = projectile_max_pressure(f) / 1e9
     f = at_time(out, 2e-6)
     if f is not None:
         result["min_pressure_2us_GPa"] = f["pressure"][f["is_void"] == 0].min() / 1e9
@@ -216,7 +219,8 @@ def log_figures(out):
         figures["rebuild_s"], figures["meshes_built"] = float(m.group(1)), int(m.group(2))
     history = out / "history.csv"
     if history.exists():
-        dt = np.array([float(r["dt"]) for r in csv.DictReader(open(history)) if float(r["dt"]) > 0])
+        dt = np.array([float(r["dt"]) for r in csv.DictReader(open(history))])
+        dt = dt[dt > 0]
         if dt.size:
             figures["dt_median_ns"], figures["dt_p1_ns"] = np.median(dt) * 1e9, np.percentile(dt, 1) * 1e9
     return figures
@@ -468,7 +472,7 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
             extra.append(rebuilt)
         if "dt_median_ns" in log:
             extra.append(f"timestep {log['dt_median_ns']:.2f} ns (median of the history rows; 1st percentile "
-                         f"{log['dt_p1_ns']:.2f} ns), the materials' own CFL step, 0.3 (2V/P) / (c_L + |du|), in "
+                         f"{log['dt_p1_ns']:.2f} ns), the materials' own CFL step, CFL (2V/P) / (c_L + |du|), in "
                          "every step: the kinematic void has no signal speed and never sets it (docs/method.md, "
                          "\"Timestep\" and \"Void particles\")")
         lines.append(reportlib.run_line(f"{CASES[case]['title']} ({', '.join(extra)})", out))

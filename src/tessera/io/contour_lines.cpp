@@ -96,7 +96,8 @@ std::vector<Segment> contour_segments(const CellPolygons& cells, std::span<const
     return std::abs(value - level) <= round_off ? level : value;
   };
   std::vector<Node> nodes;
-  for (std::size_t c = 0; c < cells.n_cells(); ++c) nodes.push_back(centroid(cells, c, on_level(values[c])));
+  for (std::size_t c = 0; c < cells.n_cells(); ++c)
+    nodes.push_back(centroid(cells, c, on_level(values[c])));
   const CellsAroundVertices around = cells_around_vertices(cells);
   std::vector<Segment> segments;
   std::vector<int> ring;

@@ -23,7 +23,7 @@ struct WaveCurve {
   double p_vertex;   // PLMIN (left), PRMIN (right)
 };
 
-// (One division per side: a / (2A) and rho a^2 / (4A) from the same reciprocal.)
+// (One division per side: rho a^2 / (4A) is rho a / 2 times the quotient a / (2A).)
 WaveCurve left_curve(const RiemannSide& s) {
   const double rho = s.density, a = s.sound_speed, A = s.hugoniot_slope;
   const double half_a_over_A = 0.5 * a / A;
