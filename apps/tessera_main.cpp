@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -282,6 +283,10 @@ int main(int argc, char** argv) {
   } catch (const PhysicsError& e) {
     std::cerr << "tessera: the simulation went non-physical: " << e.what() << "\n";
     return kExitPhysics;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "tessera: error: out of memory: the problem needs more memory than this machine "
+                 "gives it (coarsen the regions' spacing, or run on a larger machine)\n";
+    return kExitInput;
   } catch (const std::exception& e) {
     std::cerr << "tessera: unexpected failure: " << e.what() << "\n";
     return kExitFailure;

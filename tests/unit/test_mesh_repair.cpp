@@ -76,6 +76,24 @@ TEST(MeshRepair, SmoothMotionOfAJitteredLatticeGivesTheFreshMesh) {
   check_repair(jittered_lattice(kBox, 50, 40, 0.25, 3), kBox, swirl, true);
 }
 
+TEST(MeshRepair, ChangingPowerWeightsGiveTheFreshPowerDiagram) {
+  // The weights change with the motion (solver/volume_matching.hpp), within a tenth of the
+  // squared spacing: the flips follow the power test, and the mesh is the fresh build's.
+  const auto swirl_and_weigh = [](Particles& p, int round) {
+    swirl(p, round);
+    std::mt19937 rng(11 + round);
+    std::uniform_real_distribution<double> weight(-0.1 * 0.02 * 0.02, 0.1 * 0.02 * 0.02);
+    for (double& w : p.power_weight) w = weight(rng);
+  };
+  check_repair(jittered_lattice(kBox, 50, 40, 0.25, 3), kBox, swirl_and_weigh, true);
+  // On an exact square lattice, weights on part of it only: the co-circular ties elsewhere.
+  const auto weigh_a_patch = [](Particles& p, int round) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.x[i] < 0.3 && p.y[i] < 0.3) p.power_weight[i] = 1e-5 * (round + 1) * p.x[i];
+  };
+  check_repair(jittered_lattice(kBox, 50, 40, 0.0, 3), kBox, weigh_a_patch, true);
+}
+
 TEST(MeshRepair, ExactSquareLatticeWithPartOfItMovingGivesTheFreshMesh) {
   // Co-circular cells everywhere: the ties are CGAL's symbolic perturbation, the same both ways.
   check_repair(jittered_lattice(kBox, 50, 40, 0.0, 0), kBox,

@@ -20,6 +20,9 @@ struct Particles {
   // Strength (section 2.2): deviatoric stress and accumulated equivalent plastic strain.
   std::vector<double> deviatoric_xx, deviatoric_yy, deviatoric_xy;  // [Pa]
   std::vector<double> plastic_strain;                                // [-]
+  // Mesh: the weight of the particle's power cell [m^2] (mesh/delaunay_triangulation.hpp), set
+  // so that the cell's area follows m / rho (solver/volume_matching.hpp); 0: a Voronoi cell.
+  std::vector<double> power_weight;
   // Identity.
   std::vector<long> id;               // never changes, never reused (outputs, probes)
   std::vector<int> material;         // index into the material table
@@ -61,7 +64,8 @@ inline constexpr ParticleArray kParticleArrays[] = {
     {"deviatoric_xx", &Particles::deviatoric_xx},
     {"deviatoric_yy", &Particles::deviatoric_yy},
     {"deviatoric_xy", &Particles::deviatoric_xy},
-    {"plastic_strain", &Particles::plastic_strain}};
+    {"plastic_strain", &Particles::plastic_strain},
+    {"power_weight", &Particles::power_weight}};
 
 // Calls visit(name, array) for every per-particle array, the doubles of kParticleArrays then
 // id, material, is_void and failed. Resizing, copying and every file go through it, so a new array is one

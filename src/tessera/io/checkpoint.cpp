@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -23,7 +24,7 @@ using namespace hdf5;
 
 // 2: particle ids, the ghost map, the boundary flow; 3: the problem's fingerprint;
 // 4: the particles' failed flags (spall)
-constexpr int kCheckpointVersion = 4;
+constexpr int kCheckpointVersion = 5;  // 5: power weights
 
 template <class Owner, class T>
 using Column = std::pair<const char*, std::vector<T> Owner::*>;
@@ -147,7 +148,7 @@ void write_file(const fs::path& path, const SimulationStateView& s, const Output
 
 Checkpoint read_file(hid_t file) {
   const int version = read_attribute<int>(file, "tessera_checkpoint");
-  if (version != kCheckpointVersion)
+  if (version != kCheckpointVersion && version != kCheckpointVersion - 1)
     throw std::runtime_error(fmt::format("it has format version {}; this Tessera reads {}",
                                          version, kCheckpointVersion));
   Checkpoint checkpoint;
@@ -174,6 +175,10 @@ Checkpoint read_file(hid_t file) {
   const std::size_t n = read_vector<double>(file, "/particles/x").size();
   for_each_particle_array(s.particles, [&](const char* name, auto& values) {
     using Element = typename std::decay_t<decltype(values)>::value_type;
+    if (version < 5 && std::string_view(name) == "power_weight") {
+      values.assign(n, Element{0});  // before power weights, every cell was a Voronoi cell
+      return;
+    }
     values = read_vector<Element>(file, fmt::format("/particles/{}", name), n);
   });
   {

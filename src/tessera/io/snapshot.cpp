@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 using namespace hdf5;
 
 constexpr const char* snapshot_format = "tessera-snapshot";
-constexpr int snapshot_format_version = 5;  // 2: ids; 3: temperature; 4: yield_ratio; 5: failed
+constexpr int snapshot_format_version = 6;  // 2: ids; 3: temperature; 4: yield_ratio; 5: failed; 6: power_weight
 constexpr int xdmf_polygon = 3;  // XDMF cell type id of a polygon in a Mixed topology
 
 template <class T>
@@ -142,6 +142,10 @@ SnapshotData read_snapshot_file(hid_t file) {
     }
     if (version < 5 && std::string_view(name) == "failed") {
       values.assign(n, Element{0});  // before spall, nothing had failed
+      return;
+    }
+    if (version < 6 && std::string_view(name) == "power_weight") {
+      values.assign(n, Element{0});  // before power weights, every cell was a Voronoi cell
       return;
     }
     values = read_field<Element>(file, name, n);

@@ -1,13 +1,17 @@
 #include "tessera/mesh/delaunay_triangulation.hpp"
 
-#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_2.h>
+#include <CGAL/Regular_triangulation_face_base_2.h>
+#include <CGAL/Regular_triangulation_vertex_base_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <utility>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
 
@@ -16,11 +20,14 @@ namespace tessera {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;  // point index
-using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;      // triangle index
-using Delaunay = CGAL::Delaunay_triangulation_2<
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<
+    int, Kernel, CGAL::Regular_triangulation_vertex_base_2<Kernel>>;  // point index
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<
+    int, Kernel, CGAL::Regular_triangulation_face_base_2<Kernel>>;  // triangle index
+using Delaunay = CGAL::Regular_triangulation_2<
     Kernel, CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>>;
-using Point = Kernel::Point_2;
+using BarePoint = Kernel::Point_2;
+using Point = Kernel::Weighted_point_2;
 using FaceHandle = Delaunay::Face_handle;
 using VertexHandle = Delaunay::Vertex_handle;
 
@@ -58,7 +65,7 @@ struct DelaunayTriangulation::State {
   std::vector<FaceHandle> found;             // CGAL's finite faces in its own order
   std::vector<int> triangle_key, key_start;  // numbering the triangles by their lowest point
   bool same_faces = false;  // the last repair left the finite faces as they were (only flips)
-  std::vector<double> last_x, last_y;  // the points' positions
+  std::vector<double> last_x, last_y, last_w;  // the points' positions and weights
   bool valid = false;
   // Repair work arrays.
   std::vector<VertexHandle> new_handle;
@@ -79,6 +86,8 @@ struct DelaunayTriangulation::State {
   bool repair(const PointPositions& points, std::span<const long> new_real_ids,
               std::span<const long> new_ghost_keys, const TriangleArrays& last);
   bool restore_delaunay(const TriangleArrays& last);
+  VertexHandle insert_point(const PointPositions& points, int i, FaceHandle hint);
+  void throw_if_hidden() const;
   Point position(int last_index) const;
   Point last_position(int last_index) const;
   bool same_rectangle(const int corners[4]) const;
@@ -90,11 +99,12 @@ void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
                                                const double frame_box[4]) {
   const std::size_t n = points.x.size();
   input.resize(n + kFramePoints);
-  for (std::size_t i = 0; i < n; ++i) input[i] = {Point(points.x[i], points.y[i]), static_cast<int>(i)};
+  for (std::size_t i = 0; i < n; ++i) input[i] = {Point(BarePoint(points.x[i], points.y[i]), points.weight[i]), static_cast<int>(i)};
   for (int k = 0; k < kFramePoints; ++k)
-    input[n + k] = {Point(frame_box[k & 1], frame_box[2 + (k >> 1)]), -1 - k};
+    input[n + k] = {Point(BarePoint(frame_box[k & 1], frame_box[2 + (k >> 1)]), 0.0), -1 - k};
   dt.clear();
   dt.insert(input.begin(), input.end());
+  throw_if_hidden();
   if (dt.number_of_vertices() != n + kFramePoints)
     throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
   handle.assign(n, VertexHandle());
@@ -151,8 +161,9 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
 #pragma omp parallel for schedule(guided)
   for (long p = 0; p < n_last; ++p) {
     const int i = new_index[p];
-    moved[p] = i >= 0 && (points.x[i] != last_x[p] || points.y[i] != last_y[p]);
-    now[p] = moved[p] ? Point(points.x[i], points.y[i]) : Point(last_x[p], last_y[p]);
+    moved[p] = i >= 0 && (points.x[i] != last_x[p] || points.y[i] != last_y[p] ||
+                          points.weight[i] != last_w[p]);
+    now[p] = moved[p] ? Point(BarePoint(points.x[i], points.y[i]), points.weight[i]) : last_position(static_cast<int>(p));
   }
   const auto n_triangles = static_cast<long>(triangles.size());
   inverted.assign(n_triangles, 0);
@@ -163,8 +174,8 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
     for (long t = 0; t < n_triangles; ++t) {
       const int* c = &last.corner[3 * t];
       const bool ok = !(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2])) ||
-                      CGAL::orientation(position(c[0]), position(c[1]),
-                                        position(c[2])) == CGAL::LEFT_TURN;
+                      CGAL::orientation(position(c[0]).point(), position(c[1]).point(),
+                                        position(c[2]).point()) == CGAL::LEFT_TURN;
       inverted[t] = ok ? 0 : 1;
       upright = upright && ok;
     }
@@ -176,7 +187,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
         const int c = last.corner[3 * t + j];
         if (c >= 0 && new_index[c] >= 0 && !held[new_index[c]]) {
           held[new_index[c]] = 1;
-          now[c] = Point(last_x[c], last_y[c]);
+          now[c] = last_position(c);
           ++n_held;
         }
       }
@@ -187,7 +198,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
 #pragma omp parallel for schedule(guided)
   for (long i = 0; i < n_points; ++i) {
     if (new_handle[i] == VertexHandle()) continue;
-    if (!held[i]) new_handle[i]->set_point(Point(points.x[i], points.y[i]));
+    if (!held[i]) new_handle[i]->set_point(Point(BarePoint(points.x[i], points.y[i]), points.weight[i]));
     new_handle[i]->info() = static_cast<int>(i);
   }
   if (!restore_delaunay(last)) return false;
@@ -197,22 +208,36 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
   for (const VertexHandle v : leaving) dt.remove(v);
   for (long i = 0; i < n_points; ++i) {
     if (!held[i]) continue;
-    const VertexHandle v = dt.move_if_no_collision(new_handle[i], Point(points.x[i], points.y[i]));
-    if (v != new_handle[i])
-      throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
+    dt.remove(new_handle[i]);
+    new_handle[i] = insert_point(points, static_cast<int>(i), FaceHandle());
   }
   FaceHandle hint;
   for (const int i : arriving) {
-    const std::size_t before = dt.number_of_vertices();
-    const VertexHandle v = dt.insert(Point(points.x[i], points.y[i]), hint);
-    if (dt.number_of_vertices() != before + 1)
-      throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
-    v->info() = i;
-    new_handle[i] = v;
-    hint = v->face();
+    new_handle[i] = insert_point(points, i, hint);
+    hint = new_handle[i]->face();
   }
   handle.swap(new_handle);
   return true;
+}
+
+// Inserts point i (near the triangle `hint`, if any). Throws when it coincides with another
+// or its power cell is empty.
+VertexHandle DelaunayTriangulation::State::insert_point(const PointPositions& points, int i,
+                                                       FaceHandle hint) {
+  const std::size_t before = dt.number_of_vertices();
+  const VertexHandle v = dt.insert(Point(BarePoint(points.x[i], points.y[i]), points.weight[i]), hint);
+  throw_if_hidden();
+  if (dt.number_of_vertices() != before + 1)
+    throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
+  v->info() = i;
+  return v;
+}
+
+void DelaunayTriangulation::State::throw_if_hidden() const {
+  if (dt.number_of_hidden_vertices() > 0)
+    throw EmptyPowerCell(fmt::format("{} particles' power cells are empty (their weights are "
+                                     "too far below their neighbours')",
+                                     dt.number_of_hidden_vertices()));
 }
 
 // Lawson's flips: an edge whose opposite point lies inside the circumcircle of the triangle
@@ -237,9 +262,8 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
       if (!(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2]) || moved_point(across))) continue;
       const int corners[4] = {c[0], c[1], c[2], across};
       if (same_rectangle(corners)) continue;
-      if (dt.side_of_oriented_circle(position(c[0]), position(c[1]),
-                                     position(c[2]), position(across),
-                                     true) == CGAL::ON_POSITIVE_SIDE)
+      if (dt.power_test(position(c[0]), position(c[1]), position(c[2]), position(across),
+                        true) == CGAL::ON_POSITIVE_SIDE)
         flip_edge[3 * t + j] = 1;
     }
   }
@@ -256,12 +280,12 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
     to_test.pop_back();
     const FaceHandle g = f->neighbor(i);
     if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
-    if (dt.side_of_oriented_circle(g, f->vertex(i)->point(), true) != CGAL::ON_POSITIVE_SIDE) continue;
+    if (dt.power_test(g, f->vertex(i)->point(), true) != CGAL::ON_POSITIVE_SIDE) continue;
     // A flip needs a strictly convex quadrilateral (always so in a valid triangulation).
-    const Point& p = f->vertex(i)->point();
-    const Point& q = dt.mirror_vertex(f, i)->point();
-    if (CGAL::orientation(p, f->vertex(Delaunay::cw(i))->point(), q) != CGAL::RIGHT_TURN ||
-        CGAL::orientation(p, f->vertex(Delaunay::ccw(i))->point(), q) != CGAL::LEFT_TURN)
+    const BarePoint& p = f->vertex(i)->point().point();
+    const BarePoint& q = dt.mirror_vertex(f, i)->point().point();
+    if (CGAL::orientation(p, f->vertex(Delaunay::cw(i))->point().point(), q) != CGAL::RIGHT_TURN ||
+        CGAL::orientation(p, f->vertex(Delaunay::ccw(i))->point().point(), q) != CGAL::LEFT_TURN)
       return false;
     dt.flip(f, i);
     for (int j = 0; j < 3; ++j) {
@@ -282,7 +306,7 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
 // Where point `last_index` of the last triangulation was (a frame point: where it always is).
 Point DelaunayTriangulation::State::last_position(int last_index) const {
   if (last_index < 0) return position(last_index);
-  return Point(last_x[last_index], last_y[last_index]);
+  return Point(BarePoint(last_x[last_index], last_y[last_index]), last_w[last_index]);
 }
 
 // Whether four points are the corners of an axis-aligned rectangle now and were before, each
@@ -314,6 +338,11 @@ bool DelaunayTriangulation::State::same_rectangle(const int corners[4]) const {
     now_points[k] = position(corners[k]);
     last_points[k] = last_position(corners[k]);
   }
+  // Equal weights, now and before: the power test is then the in-circle test.
+  for (int k = 1; k < 4; ++k)
+    if (now_points[k].weight() != now_points[0].weight() ||
+        last_points[k].weight() != last_points[0].weight())
+      return false;
   int now_roles[4], last_roles[4];
   if (!corner_roles(now_points, now_roles) || !corner_roles(last_points, last_roles)) return false;
   return std::equal(now_roles, now_roles + 4, last_roles);
@@ -324,7 +353,7 @@ bool DelaunayTriangulation::State::same_rectangle(const int corners[4]) const {
 Point DelaunayTriangulation::State::position(int last_index) const {
   if (last_index < 0) {
     const int k = -1 - last_index;
-    return Point(frame[k & 1], frame[2 + (k >> 1)]);
+    return Point(BarePoint(frame[k & 1], frame[2 + (k >> 1)]), 0.0);
   }
   return now[last_index];
 }
@@ -387,14 +416,14 @@ void DelaunayTriangulation::State::copy_out(const PointPositions& points, Triang
   out.centre_x.resize(n_triangles);
   out.centre_y.resize(n_triangles);
   const auto at = [&](int i) {
-    if (i >= 0) return Point(points.x[i], points.y[i]);
+    if (i >= 0) return Point(BarePoint(points.x[i], points.y[i]), points.weight[i]);
     const int k = -1 - i;
-    return Point(frame[k & 1], frame[2 + (k >> 1)]);
+    return Point(BarePoint(frame[k & 1], frame[2 + (k >> 1)]), 0.0);
   };
 #pragma omp parallel for schedule(guided)
   for (long t = 0; t < n_triangles; ++t) {
     const int* c = &out.corner[3 * t];
-    const Point centre = CGAL::circumcenter(at(c[0]), at(c[1]), at(c[2]));
+    const BarePoint centre = dt.weighted_circumcenter(at(c[0]), at(c[1]), at(c[2]));
     out.centre_x[t] = centre.x();
     out.centre_y[t] = centre.y();
   }
@@ -436,6 +465,7 @@ TriangulationKind DelaunayTriangulation::triangulate(const PointPositions& point
   s.copy_out(points, out);
   s.last_x = points.x;
   s.last_y = points.y;
+  s.last_w = points.weight;
   s.valid = ascending;
   return kind;
 }

@@ -11,9 +11,18 @@
 #include <vector>
 
 #include "tessera/core/domain.hpp"
+#include "tessera/core/error.hpp"
 #include "tessera/mesh/geometry.hpp"
 
 namespace tessera {
+
+// A particle whose power weight is so far below its neighbours' that its power cell is empty
+// (its neighbours moved closer since the weights were set): the caller sets the weights
+// again and rebuilds.
+class EmptyPowerCell : public PhysicsError {
+ public:
+  using PhysicsError::PhysicsError;
+};
 
 // The finite triangles as flat arrays. Corners run counter-clockwise, the smallest index
 // first (so a triangle reads the same however it was made); the four frame points that close

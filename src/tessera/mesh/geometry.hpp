@@ -14,6 +14,7 @@ namespace tessera {
 // Point positions, particles then ghosts (size mesh.n_points()).
 struct PointPositions {
   std::vector<double> x, y;
+  std::vector<double> weight;  // the power weight of each point (a ghost: its source's)
 };
 
 void update_point_positions(const Particles& particles, const Mesh& mesh, PointPositions& points);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "tessera/core/domain.hpp"
+#include "tessera/mesh/delaunay_triangulation.hpp"
 #include "tessera/core/particles.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"

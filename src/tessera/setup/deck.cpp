@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "tessera/core/error.hpp"
+#include "tessera/riemann/riemann_solver.hpp"
 #include "tessera/setup/deck_overrides.hpp"
 #include "tessera/setup/deck_reader.hpp"
 #include "tessera/setup/inflow_from_deck.hpp"
@@ -60,7 +61,11 @@ RunControl read_run(TableReader run) {
       run.get_string_choice("reconstruction", "muscl", kReconstructions) == "first_order"
           ? Reconstruction::first_order
           : Reconstruction::muscl;
-  if (run.has("riemann_solver")) control.riemann_solver = run.require_string("riemann_solver");
+  {
+    const std::vector<std::string> solvers = riemann_solver_names();
+    const std::vector<std::string_view> allowed(solvers.begin(), solvers.end());
+    control.riemann_solver = run.get_string_choice("riemann_solver", control.riemann_solver, allowed);
+  }
   control.max_steps = run.get_integer("max_steps", control.max_steps, 1, LONG_MAX);
   control.dt_max_growth =
       run.get_number("dt_max_growth", control.dt_max_growth, Range::closed(1, 10));
@@ -133,6 +138,19 @@ VoidControl read_void(TableReader table) {
   return control;
 }
 
+// [mesh]: the power weights that keep the material cells' areas on m / rho
+// (solver/volume_matching.hpp).
+VolumeMatchingControl read_mesh(TableReader table) {
+  VolumeMatchingControl control;
+  control.enabled = table.get_bool("cell_volumes_follow_density", control.enabled);
+  control.face_margin =
+      table.get_number("face_margin", control.face_margin, Range::closed(0.01, 0.4));
+  control.rebuild_above =
+      table.get_number("rebuild_above", control.rebuild_above, Range::at_least(0));
+  table.reject_unknown_keys();
+  return control;
+}
+
 // A rolling checkpoint by default every ten minutes of wall time, each replacing the last, so
 // that a failed or killed run has a recent state to continue from, at no cost to a short run
 // (ten per run by simulated time wrote 330 MB into the 25 s impact at 76,800 particles).
@@ -167,6 +185,7 @@ Problem load_deck(const std::filesystem::path& deck, const std::vector<std::stri
   problem.run.inflow = read_inflows(root, problem.materials, problem.domain);
   // [void] is optional: the kinematic void needs no settings (docs/decks.md).
   if (auto void_table = root.get_table("void")) problem.run.void_control = read_void(*void_table);
+  if (auto mesh = root.get_table("mesh")) problem.run.volume_matching = read_mesh(*mesh);
   if (auto output = root.get_table("output"))
     problem.output = read_output(*output);
   else

@@ -150,7 +150,9 @@ double TableReader::number_value(std::string_view key, const toml::node& node,
                                  const Range& allowed) const {
   if (!node.is_number()) fail(key, fmt::format("must be a number {}", allowed.describe()));
   const double x = node.value<double>().value();  // integers are numbers too
-  if (!allowed.contains(x)) fail(key, fmt::format("must be {}", allowed.describe()));
+  if (!allowed.contains(x))
+    fail(key, fmt::format("must be {}{}", std::isfinite(x) ? "" : "a finite number ",
+                          allowed.describe()));
   return x;
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "tessera/solver/inflow_spec.hpp"
+#include "tessera/solver/volume_matching.hpp"
 
 namespace tessera {
 
@@ -44,8 +45,9 @@ struct RunControl {
   double dt_min = 0.0;              // [s] a CFL step below this stops the run (health check)
   // A CFL step below this fraction of the run's largest so far has collapsed: the run stops
   // (health check).
-  double dt_collapse = 1e-6;
+  double dt_collapse = 1e-4;
   VoidControl void_control;
+  VolumeMatchingControl volume_matching;
   // Faces between two different materials: welded (the paper's default) or frictionless, with
   // no shear and no tension (section 4.3's suggestion).
   bool frictionless_interfaces = false;

@@ -96,7 +96,14 @@ void Simulation::rebuild_mesh() {
 void Simulation::build_mesh() {
   if (domain_.periodic_x() || domain_.periodic_y())
     for (std::size_t i = 0; i < particles_.size(); ++i) domain_.wrap(particles_.x[i], particles_.y[i]);
-  mesh_builder_.build(particles_, domain_, mesh_, points_);
+  try {
+    mesh_builder_.build(particles_, domain_, mesh_, points_);
+  } catch (const EmptyPowerCell&) {
+    // Neighbours that closed in since the weights were set: start again from the Voronoi mesh
+    // (solver/volume_matching.hpp); the next rebuilds set the weights again.
+    std::fill(particles_.power_weight.begin(), particles_.power_weight.end(), 0.0);
+    mesh_builder_.build(particles_, domain_, mesh_, points_);
+  }
   ++timings_.mesh_builds;
   if (!mesh_builder_.last_build_repaired()) ++timings_.fresh_triangulations;
 }
@@ -270,6 +277,12 @@ double Simulation::step(double max_dt) {
   }
   clock.lap(timings_.mesh_motion);
   if (rebuild) {
+    // The same particles as the mesh's (none came or went): keep the weights within its faces'
+    // margins at the particles' present positions.
+    if (run_.volume_matching.enabled && !outflow_removed && !inflow_added) {
+      update_point_positions(particles_, mesh_, points_);
+      volume_matching_.keep_margins(mesh_, points_, run_.volume_matching, particles_);
+    }
     try {
       rebuild_mesh();
       // Void particles squeezed out or spread thin are removed or split; the mesh is then
@@ -280,6 +293,11 @@ double Simulation::step(double max_dt) {
         counters_.void_removed += change.removed;
         counters_.void_added += change.added;
         if (change.any()) build_mesh();
+      }
+      if (run_.volume_matching.enabled) {
+        const double largest_error = volume_matching_.update_weights(
+            mesh_, points_, *coordinates_, run_.volume_matching, particles_);
+        if (largest_error > run_.volume_matching.rebuild_above) build_mesh();
       }
     } catch (const PhysicsError& e) {
       throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", counters_.steps,

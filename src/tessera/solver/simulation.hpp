@@ -115,6 +115,7 @@ class Simulation {
   OutflowSides outflow_;
   KinematicVoid kinematic_void_;
   VoidPopulation void_population_;
+  VolumeMatching volume_matching_;
   bool any_strength_ = false;
   bool any_failure_ = false;  // some material can spall ([material.failure])
   bool has_void_ = false;  // void particles now or through an inflow
