@@ -85,13 +85,19 @@ TEST(MeshRepair, ChangingPowerWeightsGiveTheFreshPowerDiagram) {
     std::uniform_real_distribution<double> weight(-0.1 * 0.02 * 0.02, 0.1 * 0.02 * 0.02);
     for (double& w : p.power_weight) w = weight(rng);
   };
-  check_repair(jittered_lattice(kBox, 50, 40, 0.25, 3), kBox, swirl_and_weigh, true);
+  // Weighted from the first build (the first weighted build after an unweighted one is fresh:
+  // it is the other triangulation).
+  Particles jittered = jittered_lattice(kBox, 50, 40, 0.25, 3);
+  swirl_and_weigh(jittered, -1);
+  check_repair(jittered, kBox, swirl_and_weigh, true);
   // On an exact square lattice, weights on part of it only: the co-circular ties elsewhere.
   const auto weigh_a_patch = [](Particles& p, int round) {
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.x[i] < 0.3 && p.y[i] < 0.3) p.power_weight[i] = 1e-5 * (round + 1) * p.x[i];
+      if (p.x[i] < 0.3 && p.y[i] < 0.3) p.power_weight[i] = 1e-5 * (round + 2) * p.x[i];
   };
-  check_repair(jittered_lattice(kBox, 50, 40, 0.0, 3), kBox, weigh_a_patch, true);
+  Particles square = jittered_lattice(kBox, 50, 40, 0.0, 3);
+  weigh_a_patch(square, -1);
+  check_repair(square, kBox, weigh_a_patch, true);
 }
 
 TEST(MeshRepair, ExactSquareLatticeWithPartOfItMovingGivesTheFreshMesh) {

@@ -1,5 +1,6 @@
 #include "tessera/mesh/delaunay_triangulation.hpp"
 
+#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 #include <CGAL/Regular_triangulation_face_base_2.h>
@@ -20,16 +21,66 @@ namespace tessera {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<
-    int, Kernel, CGAL::Regular_triangulation_vertex_base_2<Kernel>>;  // point index
-using FaceBase = CGAL::Triangulation_face_base_with_info_2<
-    int, Kernel, CGAL::Regular_triangulation_face_base_2<Kernel>>;  // triangle index
-using Delaunay = CGAL::Regular_triangulation_2<
-    Kernel, CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>>;
 using BarePoint = Kernel::Point_2;
-using Point = Kernel::Weighted_point_2;
-using FaceHandle = Delaunay::Face_handle;
-using VertexHandle = Delaunay::Vertex_handle;
+
+// The two triangulations: Delaunay's, whose dual is the Voronoi mesh (every weight 0), and the
+// regular triangulation of weighted points, whose dual is the power diagram
+// (solver/volume_matching.hpp). The repair below is written once for both.
+struct Unweighted {
+  using Triangulation = CGAL::Delaunay_triangulation_2<
+      Kernel, CGAL::Triangulation_data_structure_2<
+                  CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>,    // point index
+                  CGAL::Triangulation_face_base_with_info_2<int, Kernel>>>;  // triangle index
+  using Point = BarePoint;
+  static Point point(double x, double y, double) { return Point(x, y); }
+  static const BarePoint& bare(const Point& p) { return p; }
+  static bool same_weights(const Point*, const Point*) { return true; }
+  // Whether s lies inside the circle through p, q, r (counter-clockwise): the edge across from
+  // it is not Delaunay. Co-circular points are decided by CGAL's symbolic perturbation.
+  static bool in_conflict(const Triangulation& t, const Point& p, const Point& q, const Point& r,
+                          const Point& s) {
+    return t.side_of_oriented_circle(p, q, r, s, true) == CGAL::ON_POSITIVE_SIDE;
+  }
+  static bool in_conflict(const Triangulation& t, typename Triangulation::Face_handle f,
+                          const Point& s) {
+    return t.side_of_oriented_circle(f, s, true) == CGAL::ON_POSITIVE_SIDE;
+  }
+  static BarePoint centre(const Triangulation&, const Point& a, const Point& b, const Point& c) {
+    return CGAL::circumcenter(a, b, c);
+  }
+  static std::size_t hidden(const Triangulation&) { return 0; }
+};
+
+struct Weighted {
+  using Triangulation = CGAL::Regular_triangulation_2<
+      Kernel, CGAL::Triangulation_data_structure_2<
+                  CGAL::Triangulation_vertex_base_with_info_2<
+                      int, Kernel, CGAL::Regular_triangulation_vertex_base_2<Kernel>>,
+                  CGAL::Triangulation_face_base_with_info_2<
+                      int, Kernel, CGAL::Regular_triangulation_face_base_2<Kernel>>>>;
+  using Point = Kernel::Weighted_point_2;
+  static Point point(double x, double y, double w) { return Point(BarePoint(x, y), w); }
+  static const BarePoint& bare(const Point& p) { return p.point(); }
+  // Equal weights now and before: the power test is then the in-circle test.
+  static bool same_weights(const Point* now, const Point* last) {
+    for (int k = 1; k < 4; ++k)
+      if (now[k].weight() != now[0].weight() || last[k].weight() != last[0].weight()) return false;
+    return true;
+  }
+  // The power test in place of the in-circle test (the regular triangulation's flip condition).
+  static bool in_conflict(const Triangulation& t, const Point& p, const Point& q, const Point& r,
+                          const Point& s) {
+    return t.power_test(p, q, r, s, true) == CGAL::ON_POSITIVE_SIDE;
+  }
+  static bool in_conflict(const Triangulation& t, typename Triangulation::Face_handle f,
+                          const Point& s) {
+    return t.power_test(f, s, true) == CGAL::ON_POSITIVE_SIDE;
+  }
+  static BarePoint centre(const Triangulation& t, const Point& a, const Point& b, const Point& c) {
+    return t.weighted_circumcenter(a, b, c);
+  }
+  static std::size_t hidden(const Triangulation& t) { return t.number_of_hidden_vertices(); }
+};
 
 constexpr int kFramePoints = 4;
 // Rounds of holding back the corners of triangles that would turn over, and the share of the
@@ -54,7 +105,12 @@ void frame_around(const Domain& box, double margin, double out[4]) {
 
 }  // namespace
 
-struct DelaunayTriangulation::State {
+template <class Kind>
+struct TriangulationState {
+  using Delaunay = typename Kind::Triangulation;
+  using Point = typename Kind::Point;
+  using FaceHandle = typename Delaunay::Face_handle;
+  using VertexHandle = typename Delaunay::Vertex_handle;
   Delaunay dt;
   std::vector<std::pair<Point, int>> input;
   // Of the last triangulation: what named its points, its frame, a handle per point.
@@ -93,15 +149,19 @@ struct DelaunayTriangulation::State {
   bool same_rectangle(const int corners[4]) const;
   void copy_out(const PointPositions& points, TriangleArrays& out);
   void copy_triangle(long t, TriangleArrays& out) const;
+  TriangulationKind triangulate(const PointPositions& points, std::span<const long> real_ids,
+                                std::span<const long> ghost_keys, const Domain& box,
+                                double margin, TriangleArrays& out);
 };
 
-void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
+template <class Kind>
+void TriangulationState<Kind>::build_fresh(const PointPositions& points,
                                                const double frame_box[4]) {
   const std::size_t n = points.x.size();
   input.resize(n + kFramePoints);
-  for (std::size_t i = 0; i < n; ++i) input[i] = {Point(BarePoint(points.x[i], points.y[i]), points.weight[i]), static_cast<int>(i)};
+  for (std::size_t i = 0; i < n; ++i) input[i] = {Kind::point(points.x[i], points.y[i], points.weight[i]), static_cast<int>(i)};
   for (int k = 0; k < kFramePoints; ++k)
-    input[n + k] = {Point(BarePoint(frame_box[k & 1], frame_box[2 + (k >> 1)]), 0.0), -1 - k};
+    input[n + k] = {Kind::point(frame_box[k & 1], frame_box[2 + (k >> 1)], 0.0), -1 - k};
   dt.clear();
   dt.insert(input.begin(), input.end());
   throw_if_hidden();
@@ -116,7 +176,8 @@ void DelaunayTriangulation::State::build_fresh(const PointPositions& points,
 // that left and inserts the ones that came, and flips edges back to Delaunay. False (the
 // triangulation is then no longer usable) when a triangle turned over or a flip would be
 // ill-posed.
-bool DelaunayTriangulation::State::repair(const PointPositions& points,
+template <class Kind>
+bool TriangulationState<Kind>::repair(const PointPositions& points,
                                           std::span<const long> new_real_ids,
                                           std::span<const long> new_ghost_keys,
                                           const TriangleArrays& last) {
@@ -163,7 +224,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
     const int i = new_index[p];
     moved[p] = i >= 0 && (points.x[i] != last_x[p] || points.y[i] != last_y[p] ||
                           points.weight[i] != last_w[p]);
-    now[p] = moved[p] ? Point(BarePoint(points.x[i], points.y[i]), points.weight[i]) : last_position(static_cast<int>(p));
+    now[p] = moved[p] ? Kind::point(points.x[i], points.y[i], points.weight[i]) : last_position(static_cast<int>(p));
   }
   const auto n_triangles = static_cast<long>(triangles.size());
   inverted.assign(n_triangles, 0);
@@ -174,8 +235,8 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
     for (long t = 0; t < n_triangles; ++t) {
       const int* c = &last.corner[3 * t];
       const bool ok = !(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2])) ||
-                      CGAL::orientation(position(c[0]).point(), position(c[1]).point(),
-                                        position(c[2]).point()) == CGAL::LEFT_TURN;
+                      CGAL::orientation(Kind::bare(position(c[0])), Kind::bare(position(c[1])),
+                                        Kind::bare(position(c[2]))) == CGAL::LEFT_TURN;
       inverted[t] = ok ? 0 : 1;
       upright = upright && ok;
     }
@@ -198,7 +259,7 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
 #pragma omp parallel for schedule(guided)
   for (long i = 0; i < n_points; ++i) {
     if (new_handle[i] == VertexHandle()) continue;
-    if (!held[i]) new_handle[i]->set_point(Point(BarePoint(points.x[i], points.y[i]), points.weight[i]));
+    if (!held[i]) new_handle[i]->set_point(Kind::point(points.x[i], points.y[i], points.weight[i]));
     new_handle[i]->info() = static_cast<int>(i);
   }
   if (!restore_delaunay(last)) return false;
@@ -222,10 +283,11 @@ bool DelaunayTriangulation::State::repair(const PointPositions& points,
 
 // Inserts point i (near the triangle `hint`, if any). Throws when it coincides with another
 // or its power cell is empty.
-VertexHandle DelaunayTriangulation::State::insert_point(const PointPositions& points, int i,
-                                                       FaceHandle hint) {
+template <class Kind>
+auto TriangulationState<Kind>::insert_point(const PointPositions& points, int i, FaceHandle hint)
+    -> VertexHandle {
   const std::size_t before = dt.number_of_vertices();
-  const VertexHandle v = dt.insert(Point(BarePoint(points.x[i], points.y[i]), points.weight[i]), hint);
+  const VertexHandle v = dt.insert(Kind::point(points.x[i], points.y[i], points.weight[i]), hint);
   throw_if_hidden();
   if (dt.number_of_vertices() != before + 1)
     throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
@@ -233,18 +295,20 @@ VertexHandle DelaunayTriangulation::State::insert_point(const PointPositions& po
   return v;
 }
 
-void DelaunayTriangulation::State::throw_if_hidden() const {
-  if (dt.number_of_hidden_vertices() > 0)
+template <class Kind>
+void TriangulationState<Kind>::throw_if_hidden() const {
+  if (Kind::hidden(dt) > 0)
     throw EmptyPowerCell(fmt::format("{} particles' power cells are empty (their weights are "
                                      "too far below their neighbours')",
-                                     dt.number_of_hidden_vertices()));
+                                     Kind::hidden(dt)));
 }
 
 // Lawson's flips: an edge whose opposite point lies inside the circumcircle of the triangle
 // across it is flipped, and the edges around the two new triangles are tested again, until
 // none is left (the same in-circle test, with its perturbation of co-circular points, as
 // CGAL's insertion). The edges are first tested in threads; the flips are serial.
-bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) {
+template <class Kind>
+bool TriangulationState<Kind>::restore_delaunay(const TriangleArrays& last) {
   const auto n_triangles = static_cast<long>(triangles.size());
   flip_edge.assign(3 * n_triangles, 0);
 #pragma omp parallel for schedule(guided)
@@ -262,8 +326,7 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
       if (!(moved_point(c[0]) || moved_point(c[1]) || moved_point(c[2]) || moved_point(across))) continue;
       const int corners[4] = {c[0], c[1], c[2], across};
       if (same_rectangle(corners)) continue;
-      if (dt.power_test(position(c[0]), position(c[1]), position(c[2]), position(across),
-                        true) == CGAL::ON_POSITIVE_SIDE)
+      if (Kind::in_conflict(dt, position(c[0]), position(c[1]), position(c[2]), position(across)))
         flip_edge[3 * t + j] = 1;
     }
   }
@@ -280,12 +343,12 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
     to_test.pop_back();
     const FaceHandle g = f->neighbor(i);
     if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
-    if (dt.power_test(g, f->vertex(i)->point(), true) != CGAL::ON_POSITIVE_SIDE) continue;
+    if (!Kind::in_conflict(dt, g, f->vertex(i)->point())) continue;
     // A flip needs a strictly convex quadrilateral (always so in a valid triangulation).
-    const BarePoint& p = f->vertex(i)->point().point();
-    const BarePoint& q = dt.mirror_vertex(f, i)->point().point();
-    if (CGAL::orientation(p, f->vertex(Delaunay::cw(i))->point().point(), q) != CGAL::RIGHT_TURN ||
-        CGAL::orientation(p, f->vertex(Delaunay::ccw(i))->point().point(), q) != CGAL::LEFT_TURN)
+    const BarePoint& p = Kind::bare(f->vertex(i)->point());
+    const BarePoint& q = Kind::bare(dt.mirror_vertex(f, i)->point());
+    if (CGAL::orientation(p, Kind::bare(f->vertex(Delaunay::cw(i))->point()), q) != CGAL::RIGHT_TURN ||
+        CGAL::orientation(p, Kind::bare(f->vertex(Delaunay::ccw(i))->point()), q) != CGAL::LEFT_TURN)
       return false;
     dt.flip(f, i);
     for (int j = 0; j < 3; ++j) {
@@ -304,9 +367,10 @@ bool DelaunayTriangulation::State::restore_delaunay(const TriangleArrays& last) 
 }
 
 // Where point `last_index` of the last triangulation was (a frame point: where it always is).
-Point DelaunayTriangulation::State::last_position(int last_index) const {
+template <class Kind>
+auto TriangulationState<Kind>::last_position(int last_index) const -> Point {
   if (last_index < 0) return position(last_index);
-  return Point(BarePoint(last_x[last_index], last_y[last_index]), last_w[last_index]);
+  return Kind::point(last_x[last_index], last_y[last_index], last_w[last_index]);
 }
 
 // Whether four points are the corners of an axis-aligned rectangle now and were before, each
@@ -314,7 +378,8 @@ Point DelaunayTriangulation::State::last_position(int last_index) const {
 // such points is exactly zero both times, and the symbolic perturbation that decides for
 // co-circular points (CGAL's) depends only on their lexicographic order and the orientations
 // of their triples, which the same corners keep.
-bool DelaunayTriangulation::State::same_rectangle(const int corners[4]) const {
+template <class Kind>
+bool TriangulationState<Kind>::same_rectangle(const int corners[4]) const {
   // Which corner of an axis-aligned rectangle each point is (bit 0: highest x, bit 1: highest
   // y), or false when the four are not the corners of one.
   const auto corner_roles = [](const Point p[4], int roles[4]) {
@@ -338,11 +403,7 @@ bool DelaunayTriangulation::State::same_rectangle(const int corners[4]) const {
     now_points[k] = position(corners[k]);
     last_points[k] = last_position(corners[k]);
   }
-  // Equal weights, now and before: the power test is then the in-circle test.
-  for (int k = 1; k < 4; ++k)
-    if (now_points[k].weight() != now_points[0].weight() ||
-        last_points[k].weight() != last_points[0].weight())
-      return false;
+  if (!Kind::same_weights(now_points, last_points)) return false;
   int now_roles[4], last_roles[4];
   if (!corner_roles(now_points, now_roles) || !corner_roles(last_points, last_roles)) return false;
   return std::equal(now_roles, now_roles + 4, last_roles);
@@ -350,17 +411,19 @@ bool DelaunayTriangulation::State::same_rectangle(const int corners[4]) const {
 
 // Where point `last_index` of the last triangulation is now (a frame point; a ghost that is
 // leaving or a held point: where it was).
-Point DelaunayTriangulation::State::position(int last_index) const {
+template <class Kind>
+auto TriangulationState<Kind>::position(int last_index) const -> Point {
   if (last_index < 0) {
     const int k = -1 - last_index;
-    return Point(BarePoint(frame[k & 1], frame[2 + (k >> 1)]), 0.0);
+    return Kind::point(frame[k & 1], frame[2 + (k >> 1)], 0.0);
   }
   return now[last_index];
 }
 
 // Triangle t's corners (its lowest point first, then counter-clockwise) and its neighbours
 // across the edges opposite them (-1 beyond the frame).
-void DelaunayTriangulation::State::copy_triangle(long t, TriangleArrays& out) const {
+template <class Kind>
+void TriangulationState<Kind>::copy_triangle(long t, TriangleArrays& out) const {
   const FaceHandle f = triangles[t];
   int first = 0;
   for (int j = 1; j < 3; ++j)
@@ -378,7 +441,8 @@ void DelaunayTriangulation::State::copy_triangle(long t, TriangleArrays& out) co
 // (reading the triangulation only). After a repair that only flipped edges the triangles keep
 // their numbers, and only the flipped ones and their neighbours are copied again. The
 // circumcentres are computed from the flat arrays.
-void DelaunayTriangulation::State::copy_out(const PointPositions& points, TriangleArrays& out) {
+template <class Kind>
+void TriangulationState<Kind>::copy_out(const PointPositions& points, TriangleArrays& out) {
   const std::size_t n_points = points.x.size();
   if (same_faces) {
     for (const int t : flipped) copy_triangle(t, out);
@@ -416,14 +480,14 @@ void DelaunayTriangulation::State::copy_out(const PointPositions& points, Triang
   out.centre_x.resize(n_triangles);
   out.centre_y.resize(n_triangles);
   const auto at = [&](int i) {
-    if (i >= 0) return Point(BarePoint(points.x[i], points.y[i]), points.weight[i]);
+    if (i >= 0) return Kind::point(points.x[i], points.y[i], points.weight[i]);
     const int k = -1 - i;
-    return Point(BarePoint(frame[k & 1], frame[2 + (k >> 1)]), 0.0);
+    return Kind::point(frame[k & 1], frame[2 + (k >> 1)], 0.0);
   };
 #pragma omp parallel for schedule(guided)
   for (long t = 0; t < n_triangles; ++t) {
     const int* c = &out.corner[3 * t];
-    const BarePoint centre = dt.weighted_circumcenter(at(c[0]), at(c[1]), at(c[2]));
+    const BarePoint centre = Kind::centre(dt, at(c[0]), at(c[1]), at(c[2]));
     out.centre_x[t] = centre.x();
     out.centre_y[t] = centre.y();
   }
@@ -433,41 +497,65 @@ void DelaunayTriangulation::State::copy_out(const PointPositions& points, Triang
   for (long i = 0; i < n; ++i) out.point_triangle[i] = handle[i]->face()->info();
 }
 
+template <class Kind>
+TriangulationKind TriangulationState<Kind>::triangulate(const PointPositions& points,
+                                                        std::span<const long> new_real_ids,
+                                                        std::span<const long> new_ghost_keys,
+                                                        const Domain& box, double margin,
+                                                        TriangleArrays& out) {
+  double new_frame[4];
+  frame_around(box, margin, new_frame);
+  const bool same_frame = std::equal(new_frame, new_frame + 4, frame);
+  const auto strictly_ascending = [](std::span<const long> keys) {
+    return std::is_sorted(keys.begin(), keys.end()) &&
+           std::adjacent_find(keys.begin(), keys.end()) == keys.end();
+  };
+  const bool ascending = strictly_ascending(new_real_ids) && strictly_ascending(new_ghost_keys);
+  TriangulationKind kind = TriangulationKind::repaired;
+  const bool repairable = valid && same_frame && ascending;
+  valid = false;  // until this call has finished
+  if (!(repairable && repair(points, new_real_ids, new_ghost_keys, out))) {
+    kind = TriangulationKind::fresh;
+    build_fresh(points, new_frame);
+    std::copy(new_frame, new_frame + 4, frame);
+  }
+  real_ids.assign(new_real_ids.begin(), new_real_ids.end());
+  ghost_keys.assign(ascending ? new_ghost_keys.begin() : new_ghost_keys.end(), new_ghost_keys.end());
+  copy_out(points, out);
+  last_x = points.x;
+  last_y = points.y;
+  last_w = points.weight;
+  valid = ascending;
+  return kind;
+}
+
+// Both triangulations, and which one made the last mesh.
+struct DelaunayTriangulation::State {
+  TriangulationState<Unweighted> voronoi;
+  TriangulationState<Weighted> power;
+};
+
 DelaunayTriangulation::DelaunayTriangulation() : state_(std::make_unique<State>()) {}
 DelaunayTriangulation::~DelaunayTriangulation() = default;
 DelaunayTriangulation::DelaunayTriangulation(DelaunayTriangulation&&) noexcept = default;
 DelaunayTriangulation& DelaunayTriangulation::operator=(DelaunayTriangulation&&) noexcept = default;
 
+// Points with a weight go to the regular triangulation, else to Delaunay's (the same
+// triangulation when every weight is 0, at less cost); the other one's last triangulation is
+// then stale.
 TriangulationKind DelaunayTriangulation::triangulate(const PointPositions& points,
                                                      std::span<const long> real_ids,
                                                      std::span<const long> ghost_keys,
                                                      const Domain& box, double margin,
                                                      TriangleArrays& out) {
-  State& s = *state_;
-  double frame[4];
-  frame_around(box, margin, frame);
-  const bool same_frame = std::equal(frame, frame + 4, s.frame);
-  const auto strictly_ascending = [](std::span<const long> keys) {
-    return std::is_sorted(keys.begin(), keys.end()) &&
-           std::adjacent_find(keys.begin(), keys.end()) == keys.end();
-  };
-  const bool ascending = strictly_ascending(real_ids) && strictly_ascending(ghost_keys);
-  TriangulationKind kind = TriangulationKind::repaired;
-  const bool repairable = s.valid && same_frame && ascending;
-  s.valid = false;  // until this call has finished
-  if (!(repairable && s.repair(points, real_ids, ghost_keys, out))) {
-    kind = TriangulationKind::fresh;
-    s.build_fresh(points, frame);
-    std::copy(frame, frame + 4, s.frame);
+  const bool weighted =
+      std::any_of(points.weight.begin(), points.weight.end(), [](double w) { return w != 0.0; });
+  if (weighted) {
+    state_->voronoi.valid = false;
+    return state_->power.triangulate(points, real_ids, ghost_keys, box, margin, out);
   }
-  s.real_ids.assign(real_ids.begin(), real_ids.end());
-  s.ghost_keys.assign(ascending ? ghost_keys.begin() : ghost_keys.end(), ghost_keys.end());
-  s.copy_out(points, out);
-  s.last_x = points.x;
-  s.last_y = points.y;
-  s.last_w = points.weight;
-  s.valid = ascending;
-  return kind;
+  state_->power.valid = false;
+  return state_->voronoi.triangulate(points, real_ids, ghost_keys, box, margin, out);
 }
 
 }  // namespace tessera

@@ -4,7 +4,10 @@
 // repaired by edge flips with exact predicates instead of being built again (docs/method.md, "Mesh rebuilds").
 // Either way the result is the one Delaunay triangulation of the points, ties between
 // co-circular points broken by CGAL's symbolic perturbation, so it does not depend on how it
-// was reached. The only translation unit that sees CGAL.
+// was reached. Points with power weights (PointPositions::weight, solver/volume_matching.hpp)
+// make the regular triangulation instead, whose dual is their power diagram: the same repair,
+// with CGAL's power test in place of the in-circle test; with every weight 0 the Delaunay one,
+// which is cheaper. The only translation unit that sees CGAL.
 #include <cstdint>
 #include <memory>
 #include <span>
