@@ -169,11 +169,14 @@ BENCHMARK(BM_SodDeckSteps)->Unit(benchmark::kMillisecond)->Iterations(20);
 // The paper's low-velocity impact (examples/lv_impact.toml) at Table VI's 19,200 (Arg 120,
 // N_recon 3) or 76,800 particles (Arg 240, N_recon 8), 60 steps from the start: particle-steps
 // per second and each phase's share of the step (solver/step_timings.hpp) as counters, in
-// milliseconds per step. OMP_NUM_THREADS sets the threads.
-// examples/lv_impact.toml with nx particles across (spacing 30 mm / nx) and Table VI's N_recon.
-Problem lv_impact_problem(int nx) {
+// milliseconds per step, on the paper's Voronoi mesh (as issue 10 measured it). OMP_NUM_THREADS
+// sets the threads.
+// examples/lv_impact.toml with nx particles across (spacing 30 mm / nx) and Table VI's N_recon;
+// its power-diagram mesh (cell volumes following m/rho) unless `voronoi`, the paper's mesh.
+Problem lv_impact_problem(int nx, bool voronoi = false) {
   const double h = 0.030 / nx;
   std::vector<std::string> overrides = {fmt::format("run.mesh_rebuild_every={}", nx >= 240 ? 8 : 3)};
+  if (voronoi) overrides.push_back("mesh.cell_volumes_follow_density=false");
   for (int r = 0; r < 3; ++r) overrides.push_back(fmt::format("region[{}].spacing={}", r, h));
   return load_deck(TESSERA_SOURCE_DIR "/examples/lv_impact.toml", overrides);
 }
@@ -203,7 +206,7 @@ void phase_counters(benchmark::State& state, const StepTimings& phases, long ste
 }
 
 void BM_LowVelocityImpactPhases(benchmark::State& state) {
-  const Problem problem = lv_impact_problem(static_cast<int>(state.range(0)));
+  const Problem problem = lv_impact_problem(static_cast<int>(state.range(0)), true);
   constexpr int kSteps = 60;
   StepTimings phases;
   long particle_steps = 0;
@@ -240,7 +243,7 @@ constexpr NamedPhase kPhases[] = {
     {"mesh_rebuild", &StepTimings::mesh_rebuild}};
 
 void BM_PhaseScaling(benchmark::State& state) {
-  const Problem problem = lv_impact_problem(240);
+  const Problem problem = lv_impact_problem(240, true);
   constexpr int kBlock = 8, kBlocks = 16, kWarmUp = 16;
   const int most_threads = omp_get_max_threads();
   StepTimings per_threads[2];  // the phases' time on one thread, on two
@@ -306,11 +309,17 @@ BENCHMARK(BM_SodSquareWhole)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iter
 
 // The whole low-velocity impact to 3 us (section 4.3) at 19,200 (Arg 120, N_recon 3) or 76,800
 // particles (Arg 240, N_recon 8), as BM_LowVelocityImpactPhases but every step of it (no
-// outputs): wall time and particle-steps per second.
+// outputs): wall time and particle-steps per second; voronoi:1 on the paper's Voronoi mesh,
+// voronoi:0 on the deck's power diagram.
 void BM_LowVelocityImpactWhole(benchmark::State& state) {
-  run_whole(state, lv_impact_problem(static_cast<int>(state.range(0))), "particle_steps_per_s");
+  run_whole(state, lv_impact_problem(static_cast<int>(state.range(0)), state.range(1) != 0),
+            "particle_steps_per_s");
 }
-BENCHMARK(BM_LowVelocityImpactWhole)->Arg(120)->Arg(240)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_LowVelocityImpactWhole)
+    ->ArgNames({"nx", "voronoi"})
+    ->ArgsProduct({{120, 240}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 
