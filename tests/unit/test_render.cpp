@@ -356,7 +356,16 @@ TEST_F(RenderTest, RenderCommandDrawsASnapshotField) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("sigma"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find("von_mises"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("temperature"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("yield_ratio"), std::string::npos) << unknown.err;
   EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+  // The snapshot's yield ratio is a field too; a gas has none to draw, and says so.
+  const Result no_strength = tessera("render " + snapshot.string() + " --field yield_ratio -o " +
+                                         (dir_ / "yield.png").string(),
+                                     dir_);
+  EXPECT_EQ(no_strength.status, 2);
+  EXPECT_NE(no_strength.err.find("no finite value"), std::string::npos)
+      << no_strength.err;
   EXPECT_EQ(tessera("render /nonexistent.h5 --field density -o " + (dir_ / "y.png").string(),
                     dir_).status,
             2);

@@ -15,22 +15,42 @@ namespace tessera {
 
 namespace {
 
-// Not a particle field: the snapshot's own V_ERR of eq. (46), which needs the cells' areas.
-constexpr const char* kVolumeError = "volume_error";
+// Not particle fields: what the snapshot holds beside the particles' state (V_ERR of eq. 46
+// needs the cells' areas, temperature and yield ratio the materials' models).
+struct SnapshotField {
+  const char* name;
+  const char* unit;
+  std::vector<double> SnapshotData::*values;
+  double scale;  // to the unit drawn
+};
+constexpr SnapshotField kSnapshotFields[] = {
+    {"volume_error", "%", &SnapshotData::volume_error, 100.0},
+    {"temperature", "K", &SnapshotData::temperature, 1.0},
+    {"yield_ratio", "-", &SnapshotData::yield_ratio, 1.0}};
+
+const SnapshotField* find_snapshot_field(const std::string& field) {
+  for (const SnapshotField& f : kSnapshotFields)
+    if (field == f.name) return &f;
+  return nullptr;
+}
 
 std::optional<ParticleField> checked_field(const std::string& field) {
   const auto chosen = find_particle_field(field);
-  if (!chosen && field != kVolumeError)
-    throw InputError(fmt::format("--field {}: unknown field (allowed: {}, {})", field,
-                                 particle_field_names(), kVolumeError));
+  if (!chosen && !find_snapshot_field(field)) {
+    std::string names = particle_field_names();
+    for (const SnapshotField& f : kSnapshotFields) names += fmt::format(", {}", f.name);
+    throw InputError(fmt::format("--field {}: unknown field (allowed: {})", field, names));
+  }
   return chosen;
 }
 
-std::vector<double> field_values(const SnapshotData& data, const std::optional<ParticleField>& chosen) {
+std::vector<double> field_values(const SnapshotData& data, const std::string& field,
+                                 const std::optional<ParticleField>& chosen) {
   const Particles& p = data.particles;
   std::vector<double> values(p.size());
+  const SnapshotField* own = chosen ? nullptr : find_snapshot_field(field);
   for (std::size_t i = 0; i < p.size(); ++i)
-    values[i] = chosen ? chosen->value(p, i) : 100.0 * data.volume_error[i];  // eq. (46), %
+    values[i] = chosen ? chosen->value(p, i) : own->scale * (data.*own->values)[i];
   return values;
 }
 
@@ -74,7 +94,7 @@ void draw(const SnapshotData& data, const std::string& field, const std::optiona
           const std::optional<Domain>& window) {
   const Particles& p = data.particles;
   options.title = fmt::format("{}  t = {:.4g} s", field, data.time);
-  options.unit = chosen ? chosen->unit : "%";
+  options.unit = chosen ? chosen->unit : find_snapshot_field(field)->unit;
   options.blank_cells = p.is_void;
   options.cell_material = p.material;
   if (chosen && chosen->name == "material") options.category_names = data.material_names;
@@ -96,7 +116,7 @@ void render_snapshot_png(const std::filesystem::path& snapshot, const std::strin
   const auto chosen = checked_field(field);
   if (window) check_window(*window);
   const SnapshotData data = read_drawable(snapshot);
-  const std::vector<double> values = field_values(data, chosen);
+  const std::vector<double> values = field_values(data, field, chosen);
   // In a window the colour bar spans the cells in it, unless the options fix it.
   if (window && !range_fixed(options)) {
     double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -138,7 +158,7 @@ std::size_t render_run_sequence(const std::filesystem::path& directory, const st
     double low = std::numeric_limits<double>::infinity(), high = -low;
     for (const auto& snapshot : snapshots) {
       const SnapshotData data = read_drawable(snapshot);
-      widen_range(data, field_values(data, chosen), options, window, low, high);
+      widen_range(data, field_values(data, field, chosen), options, window, low, high);
     }
     fix_range(low, high, fmt::format("the snapshots of '{}'", directory.string()), field, options);
   }
@@ -150,7 +170,7 @@ std::size_t render_run_sequence(const std::filesystem::path& directory, const st
   for (const auto& snapshot : snapshots) {
     const SnapshotData data = read_drawable(snapshot);
     const std::string number = snapshot.stem().string().substr(9);  // snapshot_NNNNN
-    draw(data, field, chosen, field_values(data, chosen),
+    draw(data, field, chosen, field_values(data, field, chosen),
          frames / fmt::format("{}_{}.png", field, number), options, window);
   }
   return snapshots.size();
