@@ -163,6 +163,11 @@ double read_internal_energy(TableReader& region, const Material& material, doubl
                 fmt::format("gives a negative specific internal energy ({} J/kg) for material "
                             "'{}' at density {} kg/m^3",
                             internal_energy, material.name, density));
+  if (!std::isfinite(internal_energy))
+    region.fail("pressure",
+                fmt::format("gives a specific internal energy of {} J/kg for material '{}' at "
+                            "density {} kg/m^3, beyond what a double holds: lower the pressure",
+                            internal_energy, material.name, density));
   return internal_energy;
 }
 
