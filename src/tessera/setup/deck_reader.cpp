@@ -43,6 +43,12 @@ std::string describe_value(const toml::node& node) {
   if (const auto x = node.value_exact<double>()) return format_float(*x);
   if (node.is_table()) return "a table";
   if (node.is_array_of_tables()) return "an array of tables";
+  if (const toml::array* array = node.as_array()) {  // on one line, as the deck wrote it
+    std::string text;
+    for (const toml::node& element : *array)
+      text += (text.empty() ? "" : ", ") + describe_value(element);
+    return text.empty() ? "[]" : "[ " + text + " ]";
+  }
   std::ostringstream text;
   node.visit([&](const auto& concrete) { text << concrete; });
   return text.str();
