@@ -284,7 +284,7 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
   EXPECT_EQ(count_of(xml, "Dimensions=\"12\""), 2u);  // sum over cells of 2 + 4
   EXPECT_EQ(count_of(xml, "GeometryType=\"XY\""), 2u);
   EXPECT_EQ(count_of(xml, "Dimensions=\"6 2\""), 2u);
-  for (const char* name : {"density", "pressure", "internal_energy", "material", "volume_error"})
+  for (const char* name : {"density", "pressure", "internal_energy", "material", "volume_error", "power_weight"})
     EXPECT_EQ(count_of(xml, fmt::format("<Attribute Name=\"{}\" AttributeType=\"Scalar\" "
                                         "Center=\"Cell\">", name)),
               2u)
@@ -305,7 +305,7 @@ TEST_F(IoTest, SnapshotIndexIsWellFormedXdmf) {
     EXPECT_TRUE(dataset.starts_with('/')) << dataset;
     ++references;
   }
-  EXPECT_EQ(references, 2u * 21u);  // topology, geometry, 18 scalars, velocity
+  EXPECT_EQ(references, 2u * 22u);  // topology, geometry, 19 scalars, velocity
 }
 
 // The CSV names the deviator as snapshots and probes do, and gives the yield ratio: 1 for a

@@ -175,7 +175,7 @@ constexpr XdmfScalar xdmf_scalars[] = {
     {"deviatoric_xx", "Float", 8}, {"deviatoric_yy", "Float", 8}, {"deviatoric_xy", "Float", 8},
     {"stress_xx", "Float", 8},     {"stress_yy", "Float", 8},     {"von_mises", "Float", 8},
     {"id", "Int", 8},              {"material", "Int", 4},       {"is_void", "UChar", 1},
-    {"failed", "UChar", 1}};
+    {"failed", "UChar", 1},        {"power_weight", "Float", 8}};
 
 std::string xml_escaped(const std::string& text) {
   std::string escaped;
