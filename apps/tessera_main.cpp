@@ -14,8 +14,8 @@
 #include <iostream>
 #include <limits>
 #include <map>
-#include <optional>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 

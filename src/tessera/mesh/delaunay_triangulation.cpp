@@ -149,8 +149,8 @@ struct TriangulationState {
   bool same_rectangle(const int corners[4]) const;
   void copy_out(const PointPositions& points, TriangleArrays& out);
   void copy_triangle(long t, TriangleArrays& out) const;
-  TriangulationKind triangulate(const PointPositions& points, std::span<const long> real_ids,
-                                std::span<const long> ghost_keys, const Domain& box,
+  TriangulationKind triangulate(const PointPositions& points, std::span<const long> new_real_ids,
+                                std::span<const long> new_ghost_keys, const Domain& box,
                                 double margin, TriangleArrays& out);
 };
 

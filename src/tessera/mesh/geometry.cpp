@@ -8,21 +8,26 @@ void update_point_positions(const Particles& particles, const Mesh& mesh, PointP
   const std::size_t n = mesh.n_cells, n_points = mesh.n_points();
   points.x.resize(n_points);
   points.y.resize(n_points);
-  points.weight.resize(n_points);
   const auto n_cells = static_cast<long>(n), n_ghosts = static_cast<long>(mesh.n_ghosts());
 #pragma omp parallel for schedule(guided)
   for (long i = 0; i < n_cells; ++i) {
     points.x[i] = particles.x[i];
     points.y[i] = particles.y[i];
-    points.weight[i] = particles.power_weight[i];
   }
 #pragma omp parallel for schedule(guided)
   for (long g = 0; g < n_ghosts; ++g) {
     const int s = mesh.ghost_source[g];
     points.x[n + g] = (mesh.ghost_mirror_x[g] ? -particles.x[s] : particles.x[s]) + mesh.ghost_shift_x[g];
     points.y[n + g] = (mesh.ghost_mirror_y[g] ? -particles.y[s] : particles.y[s]) + mesh.ghost_shift_y[g];
-    points.weight[n + g] = particles.power_weight[s];
   }
+}
+
+void update_point_weights(const Particles& particles, const Mesh& mesh, PointPositions& points) {
+  const std::size_t n_points = mesh.n_points();
+  points.weight.resize(n_points);
+  const auto n = static_cast<long>(n_points);
+#pragma omp parallel for schedule(guided)
+  for (long i = 0; i < n; ++i) points.weight[i] = particles.power_weight[mesh.particle_of(static_cast<int>(i))];
 }
 
 double cell_size(const Mesh& mesh, std::size_t c) {

@@ -18,6 +18,9 @@ struct PointPositions {
 };
 
 void update_point_positions(const Particles& particles, const Mesh& mesh, PointPositions& points);
+// The power weights of the points (a ghost has its source's), for a build; between builds the
+// weights do not change.
+void update_point_weights(const Particles& particles, const Mesh& mesh, PointPositions& points);
 
 // Moves the vertices with their triangles and recomputes all face and cell geometry.
 // Returns false when the mesh has tangled: a face whose normal no longer points from its left

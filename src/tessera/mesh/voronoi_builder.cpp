@@ -274,6 +274,7 @@ bool Builder::attempt(double band) {
   mesh_->n_cells = n;
   make_ghosts(*particles_, *domain_, band, *mesh_, ghost_key_);
   update_point_positions(*particles_, *mesh_, *points_);
+  update_point_weights(*particles_, *mesh_, *points_);
   spacing_ = std::sqrt(domain_->area() / static_cast<double>(n));
   if (!triangulate(band)) return false;
   merge_degenerate_vertices();
