@@ -134,6 +134,8 @@ int check_command(const std::string& deck, const std::vector<std::string>& sets)
   for (const auto& [m, count] : per_material)
     std::cout << fmt::format("  material '{}' ({}): {} particles\n", problem.materials[m].name,
                              problem.materials[m].eos->name(), count);
+  for (const std::string& warning : setup_warnings(problem))
+    std::cout << "  warning: " << warning << '\n';
   // Each probe's particle, how far from the asked point, and any other as near (a probe
   // between particle rows follows the lowest-numbered of them).
   const Particles& p = problem.particles;

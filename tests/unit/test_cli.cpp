@@ -105,6 +105,27 @@ TEST(Cli, CheckSaysWhichParticleEachProbeFollows) {
   EXPECT_NE(r.out.find("as near: particle id"), std::string::npos) << r.out;
 }
 
+// A projectile at half the spacing of the target and of the void beside it: its first cells hold
+// more mass than its lattice (solver/initial_masses.hpp), and check and run both say so, naming
+// the material and what to change; the example as given (one spacing) warns of nothing.
+TEST(Cli, AMaterialWhoseCellsDepartFromItsLatticeIsWarnedOf) {
+  const std::string deck = std::string(TESSERA_SOURCE_DIR) + "/examples/lv_impact.toml";
+  Result r = tessera("check " + deck);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+  const std::string finer = " --set 'region[2].spacing=0.00025'";
+  r = tessera("check " + deck + finer);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("warning: material 'projectile' holds"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("more mass than its regions' lattices give"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Give the regions it touches its spacing"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("material 'target' holds"), std::string::npos) << r.out;
+  r = tessera("run " + deck + finer + " --set run.end_time=1e-9 --quiet -o " +
+              scratch("finer_projectile").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("tessera: warning: material 'projectile' holds"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RunThatCannotReachItsEndTimeIsStatusThree) {
   const fs::path out = scratch("short");
   const Result r = tessera("run " + kSod + " -o " + out.string() + " --set run.max_steps=3");

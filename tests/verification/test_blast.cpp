@@ -196,8 +196,9 @@ TEST(ExampleBlast, AHundredToOneBlastRunsToItsEndTimeConservingMassAndEnergy) {
 
 // The `make demo` run (examples/demo.toml): a steel cylinder at 1.5 km/s into an aluminium
 // plate reaches its end time with mass exact and total energy to round-off (the materials' own:
-// the void carries none), the steel has pressed into the plate (its front beyond the plate's
-// initial face at x = 15 mm) and the plate's back face has bulged out beyond x = 23 mm.
+// the void carries none), the steel has pressed into the plate (its front 1 mm beyond the
+// plate's initial face at x = 14.8 mm) and the plate's back face has bulged out 0.5 mm beyond
+// its initial x = 22.8 mm.
 TEST(ExampleDemo, TheImpactRunsToItsEndTimeConservingMassAndEnergy) {
   const auto [sim, start] = run_example_to_its_end("demo.toml");
   const Particles& p = sim.particles();
@@ -210,8 +211,8 @@ TEST(ExampleDemo, TheImpactRunsToItsEndTimeConservingMassAndEnergy) {
   std::printf("demo impact at %.0f us: steel front at x = %.2f mm, plate back at %.2f mm, "
               "plastic work %.4g J/m, %ld steps\n",
               1e6 * sim.time(), 1e3 * steel_front, 1e3 * plate_back, sim.plastic_work(), sim.step_count());
-  EXPECT_GT(steel_front, 0.016);
-  EXPECT_GT(plate_back, 0.0235);
+  EXPECT_GT(steel_front, 0.0158);
+  EXPECT_GT(plate_back, 0.0233);
   EXPECT_GT(sim.plastic_work(), 0.1 * start.kinetic_energy);
 }
 

@@ -1,8 +1,9 @@
 // An impact the paper does not run: section 4.4's aluminium projectile striking the plate at
 // 30 degrees from the normal (3.1 km/s, so 2,685 m/s into the plate and 1,550 m/s along it),
-// at about half the paper's resolution in the projectile and the plate, to 1.5 us. The
-// projectile's side rakes along the plate, so the interface, the void squeezed out of the
-// closing wedge (now asymmetric) and the ejecta have no symmetry to lean on.
+// at half the paper's resolution in the projectile (region[5]), the void lined up with it
+// (region[3]) and the plate (region[4]), to 1.5 us. The projectile's side rakes along the
+// plate, so the interface, the void squeezed out of the closing wedge (now asymmetric) and the
+// ejecta have no symmetry to lean on.
 //
 // Nothing touches a wall by then, so the materials form a closed system (the void admitted at
 // the left wall is not in the totals): their mass, momentum and total energy stay at their
@@ -43,8 +44,8 @@ TEST(ObliqueImpact, ReachesItsEndAndTheMaterialsMoveAsOneClosedSystem) {
   const double u0 = speed * std::cos(angle), v0 = speed * std::sin(angle);
   const Problem problem = load_deck(
       std::string(TESSERA_SOURCE_DIR) + "/examples/hv_impact_al.toml",
-      {"region[4].velocity=[" + std::to_string(u0) + "," + std::to_string(v0) + "]",
-       "region[4].spacing=0.00026", "region[3].spacing=0.0004"});
+      {"region[5].velocity=[" + std::to_string(u0) + "," + std::to_string(v0) + "]",
+       "region[5].spacing=0.000264", "region[3].spacing=0.000264", "region[4].spacing=0.0004"});
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   const Totals start = compute_totals(sim.particles());
   const CentreOfMass c0 = centre_of_mass(sim.particles());

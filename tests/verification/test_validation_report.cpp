@@ -199,7 +199,7 @@ TEST(ValidationReport, HighVelocityScriptReportsAShortRunHonestly) {
   EXPECT_HAS(section, "steel on aluminium: **not run yet**");
   EXPECT_HAS(section, "| resolution (of the paper's) | material particles | pressure at the projectile's "
                       "centre, 1 us (GPa) | lowest pressure in the materials, 2 us (GPa) |");
-  EXPECT_HAS(section, "| 0.25 | 411 | 18.");  // measured at 1 us, unlike the full run's row
+  EXPECT_HAS(section, "| 0.25 | 411 | 17.");  // measured at 1 us, unlike the full run's row
   EXPECT_HAS(section, "| 1 | 7,014 | - | - |");
   EXPECT_HAS(section, "| paper | 7,005 | 18.6 | -15.9 |");
   EXPECT_HAS(section, "Against the paper: pressure at the projectile's centre, 1 us: ");

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <memory>
 #include <ostream>
+#include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -77,6 +79,23 @@ void step_or_save_failure(Simulation& sim, const RunControl& run, RunOutputs& ou
   }
 }
 
+// The materials whose first masses depart from their lattices' (solver/initial_masses.hpp), each
+// as one sentence saying what to change.
+std::vector<std::string> lattice_mass_warnings(const Simulation& sim) {
+  std::vector<std::string> warnings;
+  for (const LatticeMassDeparture& d : sim.lattice_mass_departures())
+    warnings.push_back(fmt::format(
+        "material '{}' holds {:.2g} % {} mass than its regions' lattices give ({:.6g} against "
+        "{:.6g} kg/m, density x lattice cell area, cells on the domain's sides left out): where "
+        "it meets a lattice of another spacing or alignment (another material, or void too "
+        "coarse to fit to it) its cells' faces are not on its boundary. Give the regions it "
+        "touches its spacing, lined up with its lattice (a square lattice's points lie at "
+        "(i + 1/2) h from its shape's lower corner)",
+        sim.materials()[d.material].name, 100.0 * std::abs(d.relative()),
+        d.relative() > 0.0 ? "more" : "less", d.mesh_mass, d.lattice_mass));
+  return warnings;
+}
+
 RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long first_step) {
   const Totals final = compute_totals(sim.particles());
   RunSummary summary;
@@ -101,6 +120,11 @@ RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long
 }
 
 }  // namespace
+
+std::vector<std::string> setup_warnings(const Problem& problem) {
+  const Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
+  return lattice_mass_warnings(sim);
+}
 
 RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
                        std::ostream& progress_stream, const RunOptions& options) {
@@ -136,6 +160,8 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
         sim.particles().size(), sim.materials().size(), restart ? "continuing from" : "from",
         sim.time(), end_time);
 
+  for (const std::string& warning : lattice_mass_warnings(sim))
+    progress_stream << "tessera: warning: " << warning << '\n';
   int stop_signal = 0;
   const StopSignalHandler stop;
   while (sim.time() < end_time - tolerance) {

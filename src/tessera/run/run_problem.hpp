@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tessera/core/error.hpp"
 #include "tessera/problem/problem.hpp"
@@ -46,6 +47,11 @@ class RunFailed : public PhysicsError {
  private:
   RunSummary summary_;
 };
+
+// What a user should know of the deck before running it, found by making its first mesh (a
+// warning each, one sentence saying what to change; run_problem prints them too): the materials
+// whose first masses depart from their lattices' (solver/initial_masses.hpp).
+std::vector<std::string> setup_warnings(const Problem& problem);
 
 // Progress goes to `progress`. A restart continues history.csv and probes.csv (truncated to
 // what the checkpoint had written) and the snapshot numbering in `output_directory`.

@@ -23,6 +23,30 @@ double reference_area(const Mesh& mesh, const Coordinates& coordinates, const Pa
                                  : coordinates.in_plane_area(mesh, c, particles.volume(c));
 }
 
+// Whether void cell c, larger than split_ratio times its reference, is to be split. One that
+// touches material is: its reference is the surface's resolution. One in the open void only if
+// it is also larger than split_ratio / 2 times the mean area of its void neighbours: opened up
+// among them. Its reference is its own initial area, so without that test a fine void cell
+// carried into coarse void (by ejecta) split there, its copies kept its small reference and
+// split again, and the fine void spread through the coarse: 28,700 particles became 90,000 by
+// 3 us in the aluminium high-velocity impact with void at the projectile's 0.132 mm spacing.
+bool spread_thin(const Mesh& mesh, const Particles& particles, double split_ratio,
+                 double reference, int c) {
+  if (!(mesh.cell_area[c] > split_ratio * reference)) return false;
+  double void_area = 0.0;
+  int void_neighbours = 0;
+  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+    const int f = mesh.cell_faces[k];
+    if (mesh.is_boundary_face(f)) continue;
+    const int nb = mesh.neighbour_particle(f, c);
+    if (!particles.is_void[nb]) return true;
+    void_area += mesh.cell_area[nb];
+    ++void_neighbours;
+  }
+  return void_neighbours == 0 ||
+         mesh.cell_area[c] > 0.5 * split_ratio * void_area / void_neighbours;
+}
+
 // Whether void cell c is crushed: below fraction of its reference area, or its particle
 // pressed against a side of the box (closer to it than fraction of its cell's size).
 bool crushed(const Mesh& mesh, const PointPositions& points, double fraction, double reference,
@@ -197,7 +221,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     if (crushed(mesh, points, control.remove_fraction, reference, ci) ||
         closed_by_material(mesh, coordinates, particles, reference, ci))
       remove_[c] = 1;
-    else if (mesh.cell_area[c] > control.split_ratio * reference)
+    else if (spread_thin(mesh, particles, control.split_ratio, reference, ci))
       split_toward_vertex_[c] = farthest_vertex(mesh, particles, ci);
   }
   VoidPopulationChange change;
