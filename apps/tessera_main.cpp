@@ -38,6 +38,7 @@ constexpr int kExitFailure = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitPhysics = 3;
 constexpr int kExitSignalBase = 128;
+constexpr std::size_t kCheckMeshLimit = 1000000;  // particles: check builds no larger first mesh
 
 // A word as a POSIX shell reads it back: in single quotes unless it is plainly safe.
 std::string shell_quoted(const std::string& word) {
@@ -134,8 +135,16 @@ int check_command(const std::string& deck, const std::vector<std::string>& sets)
   for (const auto& [m, count] : per_material)
     std::cout << fmt::format("  material '{}' ({}): {} particles\n", problem.materials[m].name,
                              problem.materials[m].eos->name(), count);
-  for (const std::string& warning : setup_warnings(problem))
-    std::cout << "  warning: " << warning << '\n';
+  // The first mesh says whether each material holds its lattices' mass; past a million
+  // particles that takes longer than a check should, and the run says it at its start.
+  if (problem.particles.size() <= kCheckMeshLimit) {
+    for (const std::string& warning : setup_warnings(problem))
+      std::cout << "  warning: " << warning << '\n';
+  } else {
+    std::cout << fmt::format("  (the materials' masses against their lattices are not checked above "
+                             "{} particles: tessera run reports them at its start)\n",
+                             kCheckMeshLimit);
+  }
   // Each probe's particle, how far from the asked point, and any other as near (a probe
   // between particle rows follows the lowest-numbered of them).
   const Particles& p = problem.particles;
