@@ -42,9 +42,9 @@ report from the runs already in `out/`).
 
 `make validate` runs, one thread each, one after the other: the low-velocity impact at its
 five resolutions (about 3.5 min in all on one core, most of it the two finest), the two
-high-velocity impacts (about 7 min each, then each again to 3 us at half and at 1.33 times
-the paper's resolution, about 4 min more) and the three shells (about 80 s each), so about
-30 min on the machine below; each section gives the wall time of each of its runs.
+high-velocity impacts (about 3 min each, then each again to 3 us at half and at 1.33 times
+the paper's resolution, about 3 min more) and the three shells (about 40 s each), so about
+20 min on the machine below; each section gives the wall time of each of its runs.
 """
 
 
