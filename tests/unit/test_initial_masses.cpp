@@ -57,9 +57,10 @@ const Domain kBox{-4.0, 8.0, -4.0, 8.0};
 TEST(InitialMasses, LatticesThatLineUpGiveTheLatticeMasses) {
   const double h = 0.25;
   const Simulation sim(kBox, aluminium_and_void(), block_in_void(h, 0.5 * h), RunControl{});
-  for (std::size_t i = 0; i < sim.particles().size(); ++i)
-    if (!sim.particles().is_void[i])
-      ASSERT_NEAR(sim.particles().mass[i], kRho0 * h * h, 1e-12 * kRho0 * h * h);
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    if (sim.particles().is_void[i]) continue;
+    ASSERT_NEAR(sim.particles().mass[i], kRho0 * h * h, 1e-12 * kRho0 * h * h);
+  }
   EXPECT_NEAR(material_mass(sim.particles()), kRho0 * 16.0, 1e-12 * kRho0 * 16.0);
   EXPECT_TRUE(sim.lattice_mass_departures().empty());
 }
