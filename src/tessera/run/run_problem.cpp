@@ -87,10 +87,10 @@ std::vector<std::string> lattice_mass_warnings(const Simulation& sim) {
     warnings.push_back(fmt::format(
         "material '{}' holds {:.2g} % {} mass than its regions' lattices give ({:.6g} against "
         "{:.6g} kg/m, density x lattice cell area, cells on the domain's sides left out): where "
-        "it meets a lattice of another spacing or alignment (another material, or void too "
-        "coarse to fit to it) its cells' faces are not on its boundary. Give the regions it "
-        "touches its spacing, lined up with its lattice (a square lattice's points lie at "
-        "(i + 1/2) h from its shape's lower corner)",
+        "it meets a lattice of another spacing or alignment (another material's or the void's) "
+        "its cells' faces are not on its boundary. Give the regions it touches its spacing, "
+        "lined up with its lattice (a square lattice's points lie at (i + 1/2) h from its "
+        "shape's lower corner)",
         sim.materials()[d.material].name, 100.0 * std::abs(d.relative()),
         d.relative() > 0.0 ? "more" : "less", d.mesh_mass, d.lattice_mass));
   return warnings;
