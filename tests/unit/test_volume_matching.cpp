@@ -140,5 +140,55 @@ TEST(VolumeMatching, VoidKeepsWeightZeroAndEveryFaceKeepsItsMargin) {
   EXPECT_GT(*std::max_element(p.power_weight.begin(), p.power_weight.end()), 0.0);
 }
 
+// A column of material cells on the left wall with void beside it, the first void column
+// pushed in to half a spacing from the material (x = 1.0 h instead of 1.5 h): each material
+// cell needs its face with the void at x = h, half a spacing from its point, but its margin
+// lets the weight put it no further than 0.9 of the distance to the void point, 0.45 h, so the
+// weights alone leave it 5 % short. Moving the void aside by what the weight could not do
+// (solver/volume_matching.hpp) brings it within the dead band in a few rebuilds; material
+// particles do not move.
+TEST(VolumeMatching, VoidTooCloseForTheWeightsIsMovedAside) {
+  const double h = 0.1;
+  const Domain box{0.0, 1.0, 0.0, 1.0};
+  Particles p;
+  for (int j = 0; j < 10; ++j) {
+    const double y = (j + 0.5) * h;
+    p.add(0.5 * h, y, 0, 0, h * h, 1.0, 1.0, 0, false);
+    p.add(1.0 * h, y, 0, 0, h * h, 1.0, 1.0, 1, true);
+    for (int i = 2; i < 10; ++i) p.add((i + 0.5) * h, y, 0, 0, h * h, 1.0, 1.0, 1, true);
+  }
+  const Particles start = p;
+  Mesh mesh;
+  PointPositions points;
+  VoronoiMeshBuilder builder;
+  builder.build(p, box, mesh, points);
+  VolumeMatching matching;
+  const VolumeMatchingControl control;
+  const PlanarCoordinates planar;
+  const auto shortfall = [&] {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.is_void[i]) worst = std::max(worst, 1.0 - mesh.cell_area[i] / p.volume(i));
+    return worst;
+  };
+  EXPECT_NEAR(shortfall(), 0.25, 1e-12);  // the Voronoi face at 0.75 h
+  for (int rebuild = 0; rebuild < 3; ++rebuild) {
+    matching.update_weights(mesh, points, planar, control, p);
+    builder.build(p, box, mesh, points);
+  }
+  EXPECT_NEAR(shortfall(), 0.05, 1e-9);  // weights alone: the face at the margin, 0.95 h
+  for (int rebuild = 0; rebuild < 5; ++rebuild) {
+    matching.update_weights(mesh, points, planar, control, p);
+    matching.move_void_aside(mesh, points, box, p);
+    builder.build(p, box, mesh, points);
+  }
+  EXPECT_LT(shortfall(), 1e-3);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.is_void[i]) {
+      EXPECT_EQ(p.x[i], start.x[i]);
+      EXPECT_EQ(p.y[i], start.y[i]);
+    }
+}
+
 }  // namespace
 }  // namespace tessera

@@ -300,7 +300,10 @@ double Simulation::step(double max_dt) {
       if (run_.volume_matching.enabled) {
         const double largest_error = volume_matching_.update_weights(
             mesh_, points_, *coordinates_, run_.volume_matching, particles_);
-        if (largest_error > run_.volume_matching.rebuild_above) build_mesh();
+        // Void too close for a weight to put the face where the mass says is moved aside.
+        const long moved =
+            has_void_ ? volume_matching_.move_void_aside(mesh_, points_, domain_, particles_) : 0;
+        if (largest_error > run_.volume_matching.rebuild_above || moved > 0) build_mesh();
       }
     } catch (const PhysicsError& e) {
       throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", counters_.steps,

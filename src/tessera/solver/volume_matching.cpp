@@ -14,6 +14,9 @@ constexpr double kRelaxation = 2.0 / 3.0;
 // which the triangulation's repair settles without exact arithmetic (at 76,800 particles the
 // rebuilds took 8.0 s with no dead band, 6.7 s with 1e-4, 6.1 s with 1e-3).
 constexpr double kDeadBand = 1e-3;
+// The most a void particle is moved aside at a rebuild, as a fraction of its cell's size (in
+// the low-velocity impact the moves stay well within it: 0.25 and 0.5 gave the same bits).
+constexpr double kVoidMoveFraction = 0.25;
 }  // namespace
 
 double VolumeMatching::update_weights(const Mesh& mesh, const PointPositions& points,
@@ -67,6 +70,61 @@ double VolumeMatching::update_weights(const Mesh& mesh, const PointPositions& po
   }
   limit_changes(mesh, points, control, particles);
   return largest;
+}
+
+long VolumeMatching::move_void_aside(const Mesh& mesh, const PointPositions& points,
+                                     const Domain& domain, Particles& particles) {
+  const auto n = static_cast<long>(mesh.n_cells);
+  // Per material cell: the area its clamped weight change left undone, over its faces with void.
+  shortfall_.assign(n, 0.0);
+#pragma omp parallel for schedule(guided)
+  for (long c = 0; c < n; ++c) {
+    if (particles.is_void[c]) continue;
+    const double undone = (change_[c] - weight_change_[c]) * diagonal_[c];
+    if (undone == 0.0) continue;
+    double void_length = 0.0;
+    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (!mesh.is_boundary_face(f) && particles.is_void[mesh.neighbour_particle(f, static_cast<int>(c))])
+        void_length += mesh.face_length[f];
+    }
+    if (void_length > 0.0) shortfall_[c] = undone / void_length;
+  }
+  long moved = 0;
+#pragma omp parallel for schedule(guided) reduction(+ : moved)
+  for (long j = 0; j < n; ++j) {
+    if (!particles.is_void[j]) continue;
+    const int ji = static_cast<int>(j);
+    double dx = 0.0, dy = 0.0, length = 0.0;
+    for (int k = mesh.cell_face_offset[j]; k < mesh.cell_face_offset[j + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (mesh.is_boundary_face(f)) continue;
+      const int c = mesh.neighbour_particle(f, ji);
+      if (particles.is_void[c] || shortfall_[c] == 0.0) continue;
+      // Moving this void particle by delta away from c along their join moves their face by
+      // delta / 2 and gives c S delta / 2 of area: delta = 2 x c's shortfall per face length.
+      const double ux = points.x[j] - points.x[c], uy = points.y[j] - points.y[c];
+      const double d = std::sqrt(ux * ux + uy * uy);
+      const double delta = 2.0 * shortfall_[c];
+      dx += mesh.face_length[f] * delta * ux / d;
+      dy += mesh.face_length[f] * delta * uy / d;
+      length += mesh.face_length[f];
+    }
+    if (length == 0.0) continue;
+    dx /= length;
+    dy /= length;
+    const double limit = kVoidMoveFraction * cell_size(mesh, static_cast<std::size_t>(j));
+    const double distance = std::sqrt(dx * dx + dy * dy);
+    if (distance > limit) {
+      dx *= limit / distance;
+      dy *= limit / distance;
+    }
+    if (!domain.contains(particles.x[j] + dx, particles.y[j] + dy)) continue;
+    particles.x[j] += dx;
+    particles.y[j] += dy;
+    ++moved;
+  }
+  return moved;
 }
 
 void VolumeMatching::keep_margins(const Mesh& mesh, const PointPositions& points,

@@ -9,6 +9,7 @@
 // the faces where the cells' densities say the material is.
 #include <vector>
 
+#include "tessera/core/domain.hpp"
 #include "tessera/core/particles.hpp"
 #include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
@@ -37,6 +38,13 @@ class VolumeMatching {
   double update_weights(const Mesh& mesh, const PointPositions& points,
                         const Coordinates& coordinates, const VolumeMatchingControl& control,
                         Particles& particles);
+  // After update_weights: where a material cell's weight change was cut short by its margins,
+  // its void neighbours are moved aside by what is left (toward or away from it, along their
+  // join, sharing it by face length; at most a quarter of their cell's size, never out of the
+  // domain). Void particles are ours to place (section 3.5). Returns how many moved: the mesh
+  // is then built again.
+  long move_void_aside(const Mesh& mesh, const PointPositions& points, const Domain& domain,
+                       Particles& particles);
   // Before a rebuild: the weights moved back within the margins of the faces of `mesh` at the
   // points' present positions (a cell compressed since the weights were set would otherwise
   // leave a neighbour's power cell empty).
@@ -47,6 +55,7 @@ class VolumeMatching {
   void limit_changes(const Mesh& mesh, const PointPositions& points,
                      const VolumeMatchingControl& control, Particles& particles);
   std::vector<double> coupling_, residual_, diagonal_, change_, next_change_, weight_change_;
+  std::vector<double> shortfall_;  // per material cell, move_void_aside
 };
 
 }  // namespace tessera
