@@ -106,8 +106,9 @@ TEST(Cli, CheckSaysWhichParticleEachProbeFollows) {
 }
 
 // A projectile at half the spacing of the target and of the void beside it: its first cells hold
-// more mass than its lattice (solver/initial_masses.hpp), and check and run both say so, naming
-// the material and what to change; the example as given (one spacing) warns of nothing.
+// 4.8 % more mass than density x its area (docs/method.md, "Initial masses"), and check and run
+// both say so, naming the material and what to change; the example as given (one spacing, the
+// lattices lined up) warns of nothing, nor does the target.
 TEST(Cli, AMaterialWhoseCellsDepartFromItsLatticeIsWarnedOf) {
   const std::string deck = std::string(TESSERA_SOURCE_DIR) + "/examples/lv_impact.toml";
   Result r = tessera("check " + deck);
@@ -117,7 +118,8 @@ TEST(Cli, AMaterialWhoseCellsDepartFromItsLatticeIsWarnedOf) {
   r = tessera("check " + deck + finer);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("warning: material 'projectile' holds"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("more mass than its regions' lattices give"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4.8 % more mass than its regions give it (0.175078 against 0.1671 kg/m"),
+            std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Give the regions it touches its spacing"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("material 'target' holds"), std::string::npos) << r.out;
   r = tessera("run " + deck + finer + " --set run.end_time=1e-9 --quiet -o " +

@@ -79,20 +79,38 @@ void step_or_save_failure(Simulation& sim, const RunControl& run, RunOutputs& ou
   }
 }
 
-// The materials whose first masses depart from their lattices' (solver/initial_masses.hpp), each
-// as one sentence saying what to change.
-std::vector<std::string> lattice_mass_warnings(const Simulation& sim) {
+// A material's first mass further than this fraction from the deck's is warned of.
+constexpr double kSpecifiedMassTolerance = 5e-3;
+
+// The materials whose first masses (density x first Voronoi cell, the deck's own particles)
+// depart from what the deck gives them (Problem::specified_mass), each as one sentence saying
+// what to change (docs/method.md, "Initial masses").
+std::vector<std::string> mass_warnings(const Problem& problem, const Simulation& sim) {
+  const Particles& p = sim.particles();
+  std::vector<double> first_mass(problem.specified_mass.size(), 0.0);
+  const auto deck_particles = static_cast<long>(problem.particles.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.is_void[i] && p.id[i] < deck_particles)  // not an inflow's
+      first_mass[static_cast<std::size_t>(p.material[i])] += p.mass[i];
   std::vector<std::string> warnings;
-  for (const LatticeMassDeparture& d : sim.lattice_mass_departures())
+  for (std::size_t m = 0; m < first_mass.size(); ++m) {
+    const double specified = problem.specified_mass[m];
+    if (!(specified > 0.0)) continue;
+    const double relative = (first_mass[m] - specified) / specified;
+    if (std::abs(relative) <= kSpecifiedMassTolerance) continue;
     warnings.push_back(fmt::format(
-        "material '{}' holds {:.2g} % {} mass than its regions' lattices give ({:.6g} against "
-        "{:.6g} kg/m, density x lattice cell area, cells on the domain's sides left out): where "
-        "it meets a lattice of another spacing or alignment (another material's or the void's) "
-        "its cells' faces are not on its boundary. Give the regions it touches its spacing, "
-        "lined up with its lattice (a square lattice's points lie at (i + 1/2) h from its "
-        "shape's lower corner)",
-        sim.materials()[d.material].name, 100.0 * std::abs(d.relative()),
-        d.relative() > 0.0 ? "more" : "less", d.mesh_mass, d.lattice_mass));
+        "material '{}' holds {:.2g} % {} mass than its regions give it ({:.6g} against {:.6g} "
+        "kg/m, density x the area of each region's shape that is its own): each particle's "
+        "mass is density x its first Voronoi cell, and where the region meets a lattice of "
+        "another spacing or alignment (another material's or the void's) the cells' faces are "
+        "not on its boundary. Give the regions it touches its spacing, lined up with its "
+        "lattice (from the lower corner of the shape's bounding box, a square lattice's points "
+        "lie at (i + 1/2) h, a hexagonal lattice's rows at (j + 1/2) h sqrt(3)/2, odd rows "
+        "shifted by h/2), or a lattice that fills the shape (a box a whole number of spacings "
+        "wide and high)",
+        problem.materials[m].name, 100.0 * std::abs(relative), relative > 0.0 ? "more" : "less",
+        first_mass[m], specified));
+  }
   return warnings;
 }
 
@@ -123,7 +141,7 @@ RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long
 
 std::vector<std::string> setup_warnings(const Problem& problem) {
   const Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
-  return lattice_mass_warnings(sim);
+  return mass_warnings(problem, sim);
 }
 
 RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
@@ -160,7 +178,7 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
         sim.particles().size(), sim.materials().size(), restart ? "continuing from" : "from",
         sim.time(), end_time);
 
-  for (const std::string& warning : lattice_mass_warnings(sim))
+  for (const std::string& warning : restart ? std::vector<std::string>() : mass_warnings(problem, sim))
     progress_stream << "tessera: warning: " << warning << '\n';
   int stop_signal = 0;
   const StopSignalHandler stop;

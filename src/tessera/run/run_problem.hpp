@@ -50,7 +50,7 @@ class RunFailed : public PhysicsError {
 
 // What a user should know of the deck before running it, found by making its first mesh (a
 // warning each, one sentence saying what to change; run_problem prints them too): the materials
-// whose first masses depart from their lattices' (solver/initial_masses.hpp).
+// whose first masses depart from what the deck gives them (Problem::specified_mass).
 std::vector<std::string> setup_warnings(const Problem& problem);
 
 // Progress goes to `progress`. A restart continues history.csv and probes.csv (truncated to

@@ -181,7 +181,8 @@ Problem load_deck(const std::filesystem::path& deck, const std::vector<std::stri
   problem.run = read_run(root.require_table("run"));
   problem.domain = read_domain(root.require_table("domain"));
   problem.materials = read_materials(root);
-  add_region_particles(root, problem.materials, problem.domain, problem.particles);
+  problem.specified_mass =
+      add_region_particles(root, problem.materials, problem.domain, problem.particles);
   problem.run.inflow = read_inflows(root, problem.materials, problem.domain);
   // [void] is optional: the kinematic void needs no settings (docs/decks.md).
   if (auto void_table = root.get_table("void")) problem.run.void_control = read_void(*void_table);

@@ -1,5 +1,7 @@
 #include "tessera/setup/regions.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -68,6 +70,31 @@ std::vector<RegionFill> fill_regions(std::span<const RegionGeometry> regions,
     }
   }
   return fills;
+}
+
+double owned_area(std::span<const RegionGeometry> regions, std::size_t k, const Domain& domain) {
+  const BoundingBox box = bounding_box(regions[k].shape);
+  const double x0 = std::max(box.x_min, domain.x_min), x1 = std::min(box.x_max, domain.x_max);
+  const double y0 = std::max(box.y_min, domain.y_min), y1 = std::min(box.y_max, domain.y_max);
+  if (!(x1 > x0 && y1 > y0)) return 0.0;
+  const double cell = std::sqrt((x1 - x0) * (y1 - y0) / kAreaSamples);
+  const long nx = std::max(1L, std::lround((x1 - x0) / cell));
+  const long ny = std::max(1L, std::lround((y1 - y0) / cell));
+  const double dx = (x1 - x0) / static_cast<double>(nx), dy = (y1 - y0) / static_cast<double>(ny);
+  long inside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : inside)
+  for (long j = 0; j < ny; ++j) {
+    const double y = y0 + (static_cast<double>(j) + 0.5) * dy;
+    for (long i = 0; i < nx; ++i) {
+      const double x = x0 + (static_cast<double>(i) + 0.5) * dx;
+      if (!contains(regions[k].shape, x, y)) continue;
+      bool covered = false;
+      for (std::size_t later = k + 1; later < regions.size() && !covered; ++later)
+        covered = contains(regions[later].shape, x, y);
+      if (!covered) ++inside;
+    }
+  }
+  return static_cast<double>(inside) * dx * dy;
 }
 
 }  // namespace tessera

@@ -31,4 +31,11 @@ struct RegionFill {
 // ones). The jitter is uniform random with a fixed seed per region, so fills are reproducible.
 std::vector<RegionFill> fill_regions(std::span<const RegionGeometry> regions, const Domain& domain);
 
+// The area of region k's share of space: the part of its shape inside the domain that no later
+// region claims (the fill rule's, whatever the lattice), by the midpoint rule on a grid of at most
+// kAreaSamples square cells over its bounding box within the domain (relative error about
+// 2 sqrt(1 / kAreaSamples) for a square region).
+inline constexpr double kAreaSamples = 2e6;
+double owned_area(std::span<const RegionGeometry> regions, std::size_t k, const Domain& domain);
+
 }  // namespace tessera

@@ -236,8 +236,8 @@ Vec2 velocity_at(const TableReader& region, const RegionState& state, const Poin
 
 }  // namespace
 
-void add_region_particles(TableReader& deck, const MaterialTable& materials, const Domain& domain,
-                          Particles& particles) {
+std::vector<double> add_region_particles(TableReader& deck, const MaterialTable& materials,
+                                         const Domain& domain, Particles& particles) {
   std::vector<TableReader> tables = deck.require_array_of_tables("region");
   std::vector<RegionGeometry> geometries;
   std::vector<RegionState> states;
@@ -249,9 +249,13 @@ void add_region_particles(TableReader& deck, const MaterialTable& materials, con
   }
 
   const std::vector<RegionFill> fills = fill_regions(geometries, domain);
+  std::vector<double> specified_mass(materials.size(), 0.0);
   for (std::size_t k = 0; k < fills.size(); ++k) {
     if (fills[k].points.empty()) fail_empty_region(tables[k], fills[k], domain);
     const RegionState& s = states[k];
+    if (!s.is_void)
+      specified_mass[static_cast<std::size_t>(s.material)] +=
+          s.density * owned_area(geometries, k, domain);
     for (std::size_t n = 0; n < fills[k].points.size(); ++n) {
       const Point& p = fills[k].points[n];
       const Vec2 velocity = velocity_at(tables[k], s, p);
@@ -259,6 +263,7 @@ void add_region_particles(TableReader& deck, const MaterialTable& materials, con
                     s.density, s.internal_energy, s.material, s.is_void);
     }
   }
+  return specified_mass;
 }
 
 }  // namespace tessera

@@ -9,7 +9,6 @@
 #include "tessera/core/error.hpp"
 #include "tessera/core/first_index.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
-#include "tessera/solver/initial_masses.hpp"
 #include "tessera/solver/particle_motion.hpp"
 #include "tessera/solver/thermodynamics.hpp"
 #include "tessera/solver/timestep.hpp"
@@ -52,8 +51,6 @@ Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles 
   inflow_.add_layers(particles_, materials_);
   rebuild_mesh();
   const std::span<const double> volume = coordinates_->cell_volume(mesh_);
-  lattice_mass_departures_ =
-      tessera::lattice_mass_departures(particles_, mesh_, volume, particles_.mass);
   for (std::size_t i = 0; i < particles_.size(); ++i) particles_.mass[i] = particles_.density[i] * volume[i];
   update_equation_of_state(particles_, materials_);
   check_state();

@@ -24,7 +24,6 @@
 #include "tessera/solver/deviatoric_operator.hpp"
 #include "tessera/solver/hydro_operator.hpp"
 #include "tessera/solver/inflow_aperture.hpp"
-#include "tessera/solver/initial_masses.hpp"
 #include "tessera/solver/outflow_sides.hpp"
 #include "tessera/solver/run_control.hpp"
 #include "tessera/solver/simulation_state.hpp"
@@ -79,11 +78,6 @@ class Simulation {
   const MaterialTable& materials() const { return materials_; }
   const Domain& domain() const { return domain_; }
   const RunControl& run_control() const { return run_; }
-  // The materials whose first masses depart from their lattices' (solver/initial_masses.hpp):
-  // a lattice beside one of another spacing. Empty for a continued run.
-  const std::vector<LatticeMassDeparture>& lattice_mass_departures() const {
-    return lattice_mass_departures_;
-  }
   const Coordinates& coordinates() const { return *coordinates_; }
   // Wall time per phase of step() since this simulation was made (solver/step_timings.hpp).
   StepTimings timings() const {
@@ -133,7 +127,6 @@ class Simulation {
   bool limiting_is_void_ = false;
   double largest_stable_dt_ = 0.0;    // the largest CFL step so far (run.dt_collapse)
   SimulationCounters counters_;  // the clock, the step and void counts, the boundary flow
-  std::vector<LatticeMassDeparture> lattice_mass_departures_;  // at the start, for the report
   StepTimings timings_;
 };
 
