@@ -135,14 +135,14 @@ int check_command(const std::string& deck, const std::vector<std::string>& sets)
   for (const auto& [m, count] : per_material)
     std::cout << fmt::format("  material '{}' ({}): {} particles\n", problem.materials[m].name,
                              problem.materials[m].eos->name(), count);
-  // The first mesh says whether each material holds its lattices' mass; past a million
-  // particles that takes longer than a check should, and the run says it at its start.
+  // The first mesh says whether each material holds the mass its regions give it; past a
+  // million particles that takes longer than a check should, and the run says it at its start.
   if (problem.particles.size() <= kCheckMeshLimit) {
     for (const std::string& warning : setup_warnings(problem))
       std::cout << "  warning: " << warning << '\n';
   } else {
-    std::cout << fmt::format("  (the materials' masses against their lattices are not checked above "
-                             "{} particles: tessera run reports them at its start)\n",
+    std::cout << fmt::format("  (the materials' first masses are not checked above {} "
+                             "particles: tessera run reports them at its start)\n",
                              kCheckMeshLimit);
   }
   // Each probe's particle, how far from the asked point, and any other as near (a probe

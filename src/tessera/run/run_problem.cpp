@@ -178,8 +178,9 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
         sim.particles().size(), sim.materials().size(), restart ? "continuing from" : "from",
         sim.time(), end_time);
 
-  for (const std::string& warning : restart ? std::vector<std::string>() : mass_warnings(problem, sim))
-    progress_stream << "tessera: warning: " << warning << '\n';
+  if (!restart)
+    for (const std::string& warning : mass_warnings(problem, sim))
+      progress_stream << "tessera: warning: " << warning << '\n';
   int stop_signal = 0;
   const StopSignalHandler stop;
   while (sim.time() < end_time - tolerance) {

@@ -6,21 +6,34 @@ namespace tessera {
 
 namespace {
 
-// The reference area of void cell c (see the header).
-double reference_area(const Mesh& mesh, const Coordinates& coordinates, const Particles& particles,
-                      int c) {
-  double material_area = 0.0;
-  int material_neighbours = 0;
+// The areas of cell c's neighbours across its interior faces, material and void apart.
+struct NeighbourAreas {
+  double material = 0.0, void_cells = 0.0;
+  int n_material = 0, n_void = 0;
+};
+NeighbourAreas neighbour_areas(const Mesh& mesh, const Particles& particles, int c) {
+  NeighbourAreas areas;
   for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
     const int f = mesh.cell_faces[k];
     if (mesh.is_boundary_face(f)) continue;
     const int nb = mesh.neighbour_particle(f, c);
-    if (particles.is_void[nb]) continue;
-    material_area += mesh.cell_area[nb];
-    ++material_neighbours;
+    if (particles.is_void[nb]) {
+      areas.void_cells += mesh.cell_area[nb];
+      ++areas.n_void;
+    } else {
+      areas.material += mesh.cell_area[nb];
+      ++areas.n_material;
+    }
   }
-  return material_neighbours > 0 ? material_area / material_neighbours
-                                 : coordinates.in_plane_area(mesh, c, particles.volume(c));
+  return areas;
+}
+
+// The reference area of void cell c (see the header).
+double reference_area(const Mesh& mesh, const Coordinates& coordinates, const Particles& particles,
+                      int c) {
+  const NeighbourAreas areas = neighbour_areas(mesh, particles, c);
+  return areas.n_material > 0 ? areas.material / areas.n_material
+                              : coordinates.in_plane_area(mesh, c, particles.volume(c));
 }
 
 // Whether void cell c, larger than split_ratio times its reference, is to be split. One that
@@ -33,18 +46,9 @@ double reference_area(const Mesh& mesh, const Coordinates& coordinates, const Pa
 bool spread_thin(const Mesh& mesh, const Particles& particles, double split_ratio,
                  double reference, int c) {
   if (!(mesh.cell_area[c] > split_ratio * reference)) return false;
-  double void_area = 0.0;
-  int void_neighbours = 0;
-  for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
-    const int f = mesh.cell_faces[k];
-    if (mesh.is_boundary_face(f)) continue;
-    const int nb = mesh.neighbour_particle(f, c);
-    if (!particles.is_void[nb]) return true;
-    void_area += mesh.cell_area[nb];
-    ++void_neighbours;
-  }
-  return void_neighbours == 0 ||
-         mesh.cell_area[c] > 0.5 * split_ratio * void_area / void_neighbours;
+  const NeighbourAreas areas = neighbour_areas(mesh, particles, c);
+  return areas.n_material > 0 || areas.n_void == 0 ||
+         mesh.cell_area[c] > 0.5 * split_ratio * areas.void_cells / areas.n_void;
 }
 
 // Whether void cell c is crushed: below fraction of its reference area, or its particle

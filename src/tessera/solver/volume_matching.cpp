@@ -99,11 +99,12 @@ long VolumeMatching::move_void_aside(const Mesh& mesh, const PointPositions& poi
     for (int k = mesh.cell_face_offset[j]; k < mesh.cell_face_offset[j + 1]; ++k) {
       const int f = mesh.cell_faces[k];
       if (mesh.is_boundary_face(f)) continue;
-      const int c = mesh.neighbour_particle(f, ji);
+      const int p = mesh.neighbour(f, ji);  // c itself, or its image across a periodic seam
+      const int c = mesh.particle_of(p);
       if (particles.is_void[c] || shortfall_[c] == 0.0) continue;
       // Moving this void particle by delta away from c along their join moves their face by
       // delta / 2 and gives c S delta / 2 of area: delta = 2 x c's shortfall per face length.
-      const double ux = points.x[j] - points.x[c], uy = points.y[j] - points.y[c];
+      const double ux = points.x[j] - points.x[p], uy = points.y[j] - points.y[p];
       const double d = std::sqrt(ux * ux + uy * uy);
       const double delta = 2.0 * shortfall_[c];
       dx += mesh.face_length[f] * delta * ux / d;
