@@ -47,6 +47,7 @@ import reportlib
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PLATE_FRONT, PLATE_BACK = 0.020, 0.022  # m
 AXIS_BAND = 0.001                      # m: the projectile's thickness is measured within it of y = 0
+PROJECTILE_RADIUS = 0.005              # m: the focused core is looked for within it of y = 0
 PICTURE_TIMES_US = [1, 2, 3, 4, 5, 6, 7, 8]
 PANEL_WIDTH = 400                      # px of each picture's map
 CONTOUR_INTERVAL = 1e9                 # Pa: Figs. 12 and 14, 1.0e6 kPa
@@ -156,8 +157,9 @@ def measure(out):
     late = [fields(path) for t, path in snapshots_between(out, 3e-6, 8e-6)]
     if late and late[-1]["time"] >= 8e-6 * (1 - 1e-3):  # only over the whole span
         best = None
-        for f in late:
-            projectile = np.flatnonzero((f["material"] == 0) & (f["is_void"] == 0))
+        for f in late:  # the projectile's body, not its ejecta (which reach the box's walls)
+            projectile = np.flatnonzero((f["material"] == 0) & (f["is_void"] == 0) &
+                                        (np.abs(f["y"]) < PROJECTILE_RADIUS))
             i = projectile[np.argmax(f["pressure"][projectile])]
             if best is None or f["pressure"][i] > best[0]:
                 rear = f["x"][projectile].min()
@@ -514,7 +516,7 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
         lines += [sentence + ".", ""]
         if studies and studies.get(case):
             lines += study_section(case, studies[case], ref, setup["projectile_particles"] + setup["target_particles"])
-        if ours.get("core_where"):
+        if case == "steel" and ours.get("core_where"):  # the paper's core is the steel projectile's
             t, behind, y = ours["core_where"]
             lines += [f"The projectile's largest pressure from 3 us on is at {t:g} us, {behind:.2f} mm from "
                       f"its rear (its lowest x) and {y:+.2f} mm from the axis: the focused core the paper "

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "tessera/mesh/geometry.hpp"
+#include "tessera/mesh/vertex_motion.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
 #include "jittered_lattice.hpp"
 
@@ -140,7 +141,7 @@ TEST(VoronoiMesh, MovedVerticesFollowAffineMotionAndStillTileTheBox) {
   const Mesh before = b.mesh;
   for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = 0.5 + 0.99 * (p.x[i] - 0.5);
   update_point_positions(p, b.mesh, b.points);
-  ASSERT_TRUE(update_mesh_geometry(b.points, b.mesh, {}));
+  ASSERT_TRUE(VertexMotion().move(b.points, {}, {}, b.mesh));
   double total = 0.0;
   int interior = 0;
   for (std::size_t c = 0; c < b.mesh.n_cells; ++c) {
@@ -166,7 +167,7 @@ TEST(VoronoiMesh, TangledMeshIsDetected) {
   Built b = build(p, d);
   std::swap(p.x[44], p.x[45]);  // two neighbours pass through each other
   update_point_positions(p, b.mesh, b.points);
-  EXPECT_FALSE(update_mesh_geometry(b.points, b.mesh, {}));
+  EXPECT_FALSE(VertexMotion().move(b.points, {}, {}, b.mesh));
 }
 
 // Cells that carry no fluxes (the kinematic void) may tangle among themselves; a tangle that
@@ -181,9 +182,9 @@ TEST(VoronoiMesh, CellsAllowedToTangleOnlyAmongThemselves) {
   // The faces that invert belong to 44, 45 and the cells around them: flag that block.
   for (int row = 3; row <= 5; ++row)
     for (int col = 3; col <= 6; ++col) may_tangle[10 * row + col] = 1;
-  EXPECT_TRUE(update_mesh_geometry(b.points, b.mesh, may_tangle));
+  EXPECT_TRUE(VertexMotion().move(b.points, {}, may_tangle, b.mesh));
   may_tangle[45] = 0;  // one of the pair must now keep its geometry: the face between them inverts
-  EXPECT_FALSE(update_mesh_geometry(b.points, b.mesh, may_tangle));
+  EXPECT_FALSE(VertexMotion().move(b.points, {}, may_tangle, b.mesh));
 }
 
 // The error a mesh of these particles stops with (empty if none).

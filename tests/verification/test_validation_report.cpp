@@ -199,7 +199,11 @@ TEST(ValidationReport, HighVelocityScriptReportsAShortRunHonestly) {
   EXPECT_HAS(section, "steel on aluminium: **not run yet**");
   EXPECT_HAS(section, "| resolution (of the paper's) | material particles | pressure at the projectile's "
                       "centre, 1 us (GPa) | lowest pressure in the materials, 2 us (GPa) |");
-  EXPECT_HAS(section, "| 0.25 | 411 | 17.");  // measured at 1 us, unlike the full run's row
+  // Measured at 1 us, unlike the full run's row: a pressure of the order of the paper's 18.6
+  // GPa (at a quarter of its resolution, 411 particles, within 15 %).
+  std::smatch row;
+  ASSERT_TRUE(std::regex_search(section, row, std::regex(R"(\| 0\.25 \| 411 \| ([0-9.]+) \|)"))) << section;
+  EXPECT_NEAR(std::stod(row[1]), 18.6, 0.15 * 18.6);
   EXPECT_HAS(section, "| 1 | 7,014 | - | - |");
   EXPECT_HAS(section, "| paper | 7,005 | 18.6 | -15.9 |");
   EXPECT_HAS(section, "Against the paper: pressure at the projectile's centre, 1 us: ");

@@ -24,7 +24,7 @@ using namespace hdf5;
 
 // 2: particle ids, the ghost map, the boundary flow; 3: the problem's fingerprint;
 // 4: the particles' failed flags (spall)
-constexpr int kCheckpointVersion = 5;  // 5: power weights
+constexpr int kCheckpointVersion = 6;  // 5: power weights; 6: vertex offsets
 
 template <class Owner, class T>
 using Column = std::pair<const char*, std::vector<T> Owner::*>;
@@ -35,13 +35,15 @@ constexpr Column<Mesh, double> kMeshDoubles[] = {
     {"face_normal_x", &Mesh::face_normal_x},   {"face_normal_y", &Mesh::face_normal_y},
     {"face_mid_x", &Mesh::face_mid_x},         {"face_mid_y", &Mesh::face_mid_y},
     {"vertex_x", &Mesh::vertex_x},             {"vertex_y", &Mesh::vertex_y},
-    {"vertex_weight", &Mesh::vertex_weight}};
+    {"vertex_weight", &Mesh::vertex_weight},   {"vertex_offset_x", &Mesh::vertex_offset_x},
+    {"vertex_offset_y", &Mesh::vertex_offset_y}};
 
 constexpr Column<Mesh, int> kMeshInts[] = {
     {"ghost_source", &Mesh::ghost_source},         {"face_left", &Mesh::face_left},
     {"face_right", &Mesh::face_right},             {"face_vertex_a", &Mesh::face_vertex_a},
     {"face_vertex_b", &Mesh::face_vertex_b},       {"cell_face_offset", &Mesh::cell_face_offset},
-    {"cell_faces", &Mesh::cell_faces},             {"vertex_point", &Mesh::vertex_point}};
+    {"cell_faces", &Mesh::cell_faces},             {"vertex_point", &Mesh::vertex_point},
+    {"vertex_cluster", &Mesh::vertex_cluster}};
 
 constexpr Column<Mesh, std::uint8_t> kMeshFlags[] = {
     {"ghost_mirror_x", &Mesh::ghost_mirror_x}, {"ghost_mirror_y", &Mesh::ghost_mirror_y},

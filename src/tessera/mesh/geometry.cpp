@@ -37,27 +37,6 @@ double cell_size(const Mesh& mesh, std::size_t c) {
   return 2.0 * mesh.cell_area[c] / perimeter;
 }
 
-bool update_mesh_geometry(const PointPositions& points, Mesh& mesh,
-                          std::span<const std::uint8_t> may_tangle) {
-  const auto n_vertices = static_cast<long>(mesh.n_vertices());
-#pragma omp parallel for schedule(guided)
-  for (long v = 0; v < n_vertices; ++v) {
-    const VertexConstraint constraint = mesh.vertex_constraint[v];
-    if (constraint == VertexConstraint::corner) continue;  // a corner vertex stays put
-    double x = 0.0, y = 0.0;
-    for (int j = 0; j < 3; ++j) {
-      const int p = mesh.vertex_point[3 * v + j];
-      const double w = mesh.vertex_weight[3 * v + j];
-      x += w * points.x[p];
-      y += w * points.y[p];
-    }
-    // A wall vertex slides along its wall: keep its coordinate normal to the wall.
-    if (constraint != VertexConstraint::on_x_wall) mesh.vertex_x[v] = x;
-    if (constraint != VertexConstraint::on_y_wall) mesh.vertex_y[v] = y;
-  }
-  return compute_face_and_cell_geometry(points, mesh, may_tangle);
-}
-
 bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
                                     std::span<const std::uint8_t> may_tangle) {
   const auto tangle_allowed = [&](int c) {

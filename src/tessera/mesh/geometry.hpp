@@ -1,7 +1,7 @@
 #pragma once
 // Mesh geometry between rebuilds (docs/method.md, "Vertex motion between rebuilds"): ghost
-// positions from their sources, Voronoi vertices carried by the motion of their Delaunay triangles,
-// and face lengths, normals, midpoints and cell areas recomputed from the vertices.
+// positions from their sources, and face lengths, normals, midpoints and cell areas recomputed
+// from the vertices (which mesh/vertex_motion.hpp moves).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -22,22 +22,16 @@ void update_point_positions(const Particles& particles, const Mesh& mesh, PointP
 // weights do not change.
 void update_point_weights(const Particles& particles, const Mesh& mesh, PointPositions& points);
 
-// Moves the vertices with their triangles and recomputes all face and cell geometry.
-// Returns false when the mesh has tangled: a face whose normal no longer points from its left
-// point to its right point, or a cell of non-positive area. The caller then rebuilds.
-// Cells flagged in may_tangle (one flag per cell, or empty for none) carry no fluxes (the
-// kinematic void): a face between two of them (or between one and its own mirror image) may
-// invert and their areas may fall to zero without tangling the mesh; every face of any other
-// cell must stay valid.
-bool update_mesh_geometry(const PointPositions& points, Mesh& mesh,
-                          std::span<const std::uint8_t> may_tangle);
-
 // 2 V / P, twice the cell's area over its perimeter: the size of cell c (half the spacing on
 // square and hexagonal lattices, small on slivers).
 double cell_size(const Mesh& mesh, std::size_t c);
 
 // Face lengths, normals, midpoints and cell areas from the current vertex positions.
-// Returns false on a tangled face or cell, as above.
+// Returns false when the mesh has tangled: a face whose normal no longer points from its left
+// point to its right point, or a cell of non-positive area. Cells flagged in may_tangle (one
+// flag per cell, or empty for none) carry no fluxes (the kinematic void): a face between two
+// of them (or between one and its own mirror image) may invert and their areas may fall to
+// zero without tangling the mesh; every face of any other cell must stay valid.
 bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
                                     std::span<const std::uint8_t> may_tangle = {});
 

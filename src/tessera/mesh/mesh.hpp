@@ -53,11 +53,18 @@ struct Mesh {
   std::vector<int> cell_face_offset, cell_faces;
 
   // Voronoi vertices. Between rebuilds vertex v sits at sum_j vertex_weight[3v+j] * x(point
-  // vertex_point[3v+j]): the circumcentre of its Delaunay triangle carried by the affine motion
-  // of the triangle's three points (docs/method.md, "Vertex motion between rebuilds").
+  // vertex_point[3v+j]) + vertex_offset: the circumcentre of its Delaunay triangle carried by
+  // the affine motion of the triangle's three points, corrected so that its faces move as the
+  // fluxes say (docs/method.md, "Vertex motion between rebuilds").
   std::vector<double> vertex_x, vertex_y;
   std::vector<int> vertex_point;       // 3 per vertex
   std::vector<double> vertex_weight;   // 3 per vertex, summing to 1
+  // Added to that sum: the corrections that have kept the vertex's faces sweeping the areas
+  // their fluxes say since the build (mesh/vertex_motion.hpp); 0 at a build.
+  std::vector<double> vertex_offset_x, vertex_offset_y;
+  // Per vertex: the lowest vertex joined to it by sliver faces at the build (itself if none);
+  // a cluster moves as one (mesh/vertex_motion.hpp).
+  std::vector<int> vertex_cluster;
   std::vector<VertexConstraint> vertex_constraint;
 
   std::size_t n_faces() const { return face_left.size(); }

@@ -566,6 +566,9 @@ void Builder::fill_vertices() {
   mesh_->vertex_constraint.resize(n_vertices);
   mesh_->vertex_point.resize(3 * n_vertices);
   mesh_->vertex_weight.resize(3 * n_vertices);
+  mesh_->vertex_offset_x.assign(n_vertices, 0.0);
+  mesh_->vertex_offset_y.assign(n_vertices, 0.0);
+  mesh_->vertex_cluster.resize(n_vertices);
   const double snap = kWallSnapFraction * spacing_;
   const Domain& d = *domain_;
 #pragma omp parallel for schedule(guided)
@@ -579,6 +582,7 @@ void Builder::fill_vertices() {
     if (on_y) y = std::abs(y - d.y_min) < snap ? d.y_min : d.y_max;
     mesh_->vertex_x[v] = x;
     mesh_->vertex_y[v] = y;
+    mesh_->vertex_cluster[v] = static_cast<int>(v);
     mesh_->vertex_constraint[v] = on_x && on_y ? VertexConstraint::corner
                                   : on_x       ? VertexConstraint::on_x_wall
                                   : on_y       ? VertexConstraint::on_y_wall

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 
 #include <fmt/format.h>
@@ -104,6 +105,7 @@ void Simulation::build_mesh() {
     std::fill(particles_.power_weight.begin(), particles_.power_weight.end(), 0.0);
     mesh_builder_.build(particles_, domain_, mesh_, points_);
   }
+  vertex_motion_.mesh_built(points_, mesh_);
   ++timings_.mesh_builds;
   if (!mesh_builder_.last_build_repaired()) ++timings_.fresh_triangulations;
 }
@@ -269,9 +271,11 @@ double Simulation::step(double max_dt) {
     // Kinematic void cells carry no fluxes: their faces with each other may invert between
     // rebuilds (mesh/geometry.hpp); the materials' faces may not.
     const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
-    rebuild = !update_mesh_geometry(points_, mesh_,
-                                    kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
-                                                   : std::span<const std::uint8_t>()) ||
+    set_face_displacements(dt);
+    rebuild = !vertex_motion_.move(points_, face_displacement_,
+                                   kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
+                                                  : std::span<const std::uint8_t>(),
+                                   mesh_) ||
               (has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
                                                     run_.void_control, particles_));
   }
@@ -309,6 +313,33 @@ double Simulation::step(double max_dt) {
     clock.lap(timings_.mesh_rebuild);
   }
   return dt;
+}
+
+// How far each face moves along its normal in the step, dt u*, as the flux moved the cells'
+// thermodynamic volumes (eq. 29): the material's view at a free surface, the mean of the two
+// sides' where a face parted; nothing (NaN) between void cells and on the boundary, where no
+// flux holds the face (mesh/vertex_motion.hpp).
+void Simulation::set_face_displacements(double dt) {
+  const auto n_faces = static_cast<long>(mesh_.n_faces());
+  face_displacement_.resize(n_faces);
+  const std::vector<double>& left_view = hydro_.face_velocity();
+  const std::vector<double>& right_view = hydro_.face_velocity_right();
+#pragma omp parallel for schedule(guided)
+  for (long f = 0; f < n_faces; ++f) {
+    const int l = mesh_.face_left[f];
+    const bool left_void = particles_.is_void[l] != 0;
+    const bool right_void = !mesh_.is_boundary_face(f) && particles_.is_void[mesh_.particle_of(mesh_.face_right[f])] != 0;
+    double u = std::numeric_limits<double>::quiet_NaN();
+    if (mesh_.is_boundary_face(f) || (left_void && right_void))
+      ;  // nothing holds the face
+    else if (left_void)
+      u = right_view[f];
+    else if (right_void)
+      u = left_view[f];
+    else
+      u = 0.5 * (left_view[f] + right_view[f]);
+    face_displacement_[f] = dt * u;
+  }
 }
 
 // u^n, v^n for the particle motion of eq. (45), in threads (a plain copy is serial).

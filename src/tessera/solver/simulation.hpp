@@ -18,6 +18,7 @@
 #include "tessera/mesh/coordinates.hpp"
 #include "tessera/mesh/geometry.hpp"
 #include "tessera/mesh/mesh.hpp"
+#include "tessera/mesh/vertex_motion.hpp"
 #include "tessera/mesh/voronoi_builder.hpp"
 #include "tessera/solver/boundary_flow.hpp"
 #include "tessera/solver/cell_coupling.hpp"
@@ -96,6 +97,7 @@ class Simulation {
   void build_mesh();
   void keep_level_n_velocities();
   void move_particles(double dt);
+  void set_face_displacements(double dt);
   void check_state() const;
   void update_signal_speed();
   double stable_timestep();  // also records the cell that sets it
@@ -107,6 +109,8 @@ class Simulation {
   Mesh mesh_;
   PointPositions points_;
   VoronoiMeshBuilder mesh_builder_;
+  VertexMotion vertex_motion_;
+  std::vector<double> face_displacement_;  // dt u* per face, for the vertex motion
   CellCoupling coupling_;
   std::unique_ptr<const Coordinates> coordinates_;  // planar (mesh/coordinates.hpp)
   HydroOperator hydro_;

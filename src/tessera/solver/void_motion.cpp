@@ -10,6 +10,9 @@ namespace {
 // The share of a surface cell's area error its void neighbours remove in one step (half of it
 // already overshoots on a convected mesh: docs/method.md, "Void particles").
 constexpr double kVolumeErrorRelaxation = 0.2;
+// How strongly a void particle beside material keeps to its neighbours' mean velocity where
+// the normals of its faces with material leave its velocity free (see below).
+constexpr double kTangentialRegularisation = 0.1;
 }  // namespace
 
 void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPositions& points,
@@ -42,6 +45,8 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
     double surface_weight = 0.0, surface_u = 0.0, surface_v = 0.0;
+    // The normal equations of the faces with material, sum_k S_k n_k n_k^T w = sum_k S_k n_k b_k.
+    double normal_xx = 0.0, normal_xy = 0.0, normal_yy = 0.0, normal_rhs_x = 0.0, normal_rhs_y = 0.0;
     double void_weight = 0.0, void_u = 0.0, void_v = 0.0;
     for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];
@@ -79,10 +84,24 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       surface_weight += length;
       surface_u += length * (particles.u[nb] + pull * nx);
       surface_v += length * (particles.v[nb] + pull * ny);
+      const double normal_target = particles.u[nb] * nx + particles.v[nb] * ny + pull;
+      normal_xx += length * nx * nx;
+      normal_xy += length * nx * ny;
+      normal_yy += length * ny * ny;
+      normal_rhs_x += length * nx * normal_target;
+      normal_rhs_y += length * ny * normal_target;
     }
     if (surface_weight > 0.0) {
-      new_u_[c] = surface_u / surface_weight;
-      new_v_[c] = surface_v / surface_weight;
+      // Each face's normal velocity matched to its material's (least squares over the faces),
+      // the mean velocity filling in what the normals leave free (along a flat surface, its
+      // tangent): minimise sum_k S_k (w.n_k - b_k)^2 + alpha sum_k S_k |w - mean|^2.
+      const double mean_u = surface_u / surface_weight, mean_v = surface_v / surface_weight;
+      const double regular = kTangentialRegularisation * surface_weight;
+      const double a = normal_xx + regular, b = normal_xy, d = normal_yy + regular;
+      const double rx = normal_rhs_x + regular * mean_u, ry = normal_rhs_y + regular * mean_v;
+      const double determinant = a * d - b * b;
+      new_u_[c] = (d * rx - b * ry) / determinant;
+      new_v_[c] = (a * ry - b * rx) / determinant;
     } else if (void_weight > 0.0) {
       new_u_[c] = void_u / void_weight;
       new_v_[c] = void_v / void_weight;

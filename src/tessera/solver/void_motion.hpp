@@ -1,14 +1,18 @@
 #pragma once
 // Kinematic void (docs/method.md, "Void particles"). Void particles exist only to keep the mesh
 // whole around free surfaces (section 3.5); here they carry no hydrodynamics. A void particle
-// that shares a face with material moves with that material, plus a pull along the face normal
-// toward it that removes a fifth of the material cell's area error within the step:
-//   w = sum_k S_k (u_k + d_k n_k / dt) / sum_k S_k   over its material neighbours k,
-//   d_k = (1/5) 2 (A_k - m_k / rho_k) / S_void,k
+// that shares a face with material moves with that material's normal velocity at each face,
+// plus a pull along the face normal toward it that removes a fifth of the material cell's area
+// error within the step: the least squares over its material neighbours k
+//   min_w sum_k S_k (w . n_k - b_k)^2 + alpha sum_k S_k |w - mean|^2,
+//   b_k = u_k . n_k + d_k / dt,  d_k = (1/5) 2 (A_k - m_k / rho_k) / S_void,k,
+//   mean = sum_k S_k (u_k + d_k n_k / dt) / sum_k S_k,  alpha = 0.1
 // (moving the particle by d along n moves the face by d / 2; S_void,k, the length of cell k's
 // faces with void, shares the correction among its void neighbours), so a material cell that
 // is too large (V_ERR > 0, eq. 46) draws its void neighbours in (criterion iii) and one too
-// small pushes them out.
+// small pushes them out. The mean fills in what the normals leave free (along a flat surface,
+// the tangent); where a void particle sits in a corner between two surfaces it follows each
+// one's normal motion, which the mean of their velocities does not.
 // Any other void particle takes the mean velocity of its void neighbours and of its mirror
 // images across the walls (weights S_k / d_k), one Jacobi sweep per step: the motion of the
 // surfaces spreads into the void a cell per step, faster than any surface moves, and no void

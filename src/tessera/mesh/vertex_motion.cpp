@@ -1,0 +1,224 @@
+#include "tessera/mesh/vertex_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera {
+
+namespace {
+// How strongly a vertex keeps to its affine motion where its faces leave the correction free
+// (alpha above: a share of the faces' normal matrix, whose trace is sum_f S_f).
+constexpr double kAffineRegularisation = 0.1;
+// A face shorter than this fraction of its two points' distance at the build is a sliver: its
+// two vertices are one vertex of nearly co-circular points (below).
+constexpr double kSliver = 1e-3;
+// Sweeps of the least squares per step (VertexMotion::correct_toward_fluxes).
+constexpr int kSweeps = 2;
+}  // namespace
+
+// Vertices joined by a sliver face at the build are one vertex of nearly co-circular points:
+// each is named by the lowest vertex of its cluster (union by the lowest index).
+void VertexMotion::mesh_built(const PointPositions& points, Mesh& mesh) {
+  const std::size_t n_vertices = mesh.n_vertices(), n_faces = mesh.n_faces();
+  std::vector<int>& root = mesh.vertex_cluster;
+  root.resize(n_vertices);
+  for (std::size_t v = 0; v < n_vertices; ++v) root[v] = static_cast<int>(v);
+  const auto find = [&](int v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  for (std::size_t f = 0; f < n_faces; ++f) {
+    const int l = mesh.face_left[f], r = mesh.face_right[f];
+    const double dx = points.x[r] - points.x[l], dy = points.y[r] - points.y[l];
+    if (mesh.face_length[f] * mesh.face_length[f] >= kSliver * kSliver * (dx * dx + dy * dy)) continue;
+    const int a = find(mesh.face_vertex_a[f]), b = find(mesh.face_vertex_b[f]);
+    if (a != b) root[std::max(a, b)] = std::min(a, b);
+  }
+  for (std::size_t v = 0; v < n_vertices; ++v) root[v] = find(static_cast<int>(v));
+  faces_known_ = false;
+}
+
+// Compressed rows of `entries` items, item e in row row_of(e), each row ascending (a counting
+// sort).
+template <class RowOf>
+void compressed_rows(std::size_t n_rows, long entries, RowOf row_of, std::vector<int>& offset,
+                     std::vector<int>& items, std::vector<int>& next) {
+  offset.assign(n_rows + 1, 0);
+  for (long e = 0; e < entries; ++e) ++offset[row_of(e) + 1];
+  for (std::size_t r = 0; r < n_rows; ++r) offset[r + 1] += offset[r];
+  items.resize(static_cast<std::size_t>(offset[n_rows]));
+  next.assign(offset.begin(), offset.end() - 1);
+  for (long e = 0; e < entries; ++e) items[next[row_of(e)]++] = static_cast<int>(e);
+}
+
+// Each vertex's faces and each cluster's vertices, as compressed rows in ascending order, from
+// the mesh alone (so a restart finds the same).
+void VertexMotion::find_vertex_faces(const Mesh& mesh) {
+  const std::size_t n_vertices = mesh.n_vertices();
+  const auto n_faces = static_cast<long>(mesh.n_faces());
+  // Entry 2f is face f at its vertex a, 2f + 1 at its vertex b.
+  compressed_rows(
+      n_vertices, 2 * n_faces,
+      [&](long e) { return (e & 1) ? mesh.face_vertex_b[e >> 1] : mesh.face_vertex_a[e >> 1]; },
+      vertex_face_offset_, vertex_faces_, next_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < vertex_faces_.size(); ++k) vertex_faces_[k] >>= 1;
+  // Clusters: rows by their lowest vertex, empty for a vertex that is not one.
+  compressed_rows(
+      n_vertices, static_cast<long>(n_vertices), [&](long v) { return mesh.vertex_cluster[v]; },
+      cluster_start_, cluster_members_, next_);
+  faces_known_ = true;
+}
+
+// The corrections of this step: r_f, what each face's affine motion falls short of its flux's
+// displacement (dt u* less the normal part of the mean of its vertices' affine displacements,
+// on the faces as they were at level n), then kSweeps damped block-Jacobi sweeps of the least
+// squares over all faces, min sum_f S_f (n_f . (c_a + c_b) / 2 - r_f)^2 + alpha |c|^2: each
+// cluster of vertices takes the least-squares correction of what its faces still fall short
+// (a vertex alone would leave about a third: three faces, two coordinates); the sweeps share
+// it with the faces' other vertices.
+void VertexMotion::correct_toward_fluxes(std::span<const double> face_displacement, Mesh& mesh) {
+  const auto n_vertices = static_cast<long>(mesh.n_vertices());
+  const auto n_faces = static_cast<long>(mesh.n_faces());
+  const auto n_clusters = static_cast<long>(cluster_start_.size()) - 1;
+  shortfall_.resize(n_faces);
+  held_.resize(n_faces);
+  residual_.resize(n_faces);
+  entry_x_.resize(vertex_faces_.size());
+  entry_y_.resize(vertex_faces_.size());
+#pragma omp parallel for schedule(guided)
+  for (long f = 0; f < n_faces; ++f) {
+    const double target = face_displacement[f];
+    held_[f] = std::isnan(target) ? 0 : 1;
+    if (!held_[f]) {
+      shortfall_[f] = 0.0;
+      continue;
+    }
+    const int a = mesh.face_vertex_a[f], b = mesh.face_vertex_b[f];
+    const double dx = 0.5 * (affine_step_x_[a] + affine_step_x_[b]);
+    const double dy = 0.5 * (affine_step_y_[a] + affine_step_y_[b]);
+    shortfall_[f] = target - (dx * mesh.face_normal_x[f] + dy * mesh.face_normal_y[f]);
+  }
+  // Each cluster's normal matrix, sum_f S_f n n^T + alpha (sum_f S_f) I over its vertices'
+  // faces, inverted, with the rows a wall holds fixed left out.
+  cluster_inverse_.resize(3 * n_clusters);
+#pragma omp parallel for schedule(guided)
+  for (long k = 0; k < n_clusters; ++k) {
+    double xx = 0.0, xy = 0.0, yy = 0.0, length = 0.0;
+    bool slide_x = true, slide_y = true;  // free to move along x, along y
+    for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
+      const int v = cluster_members_[m];
+      for (int j = vertex_face_offset_[v]; j < vertex_face_offset_[v + 1]; ++j) {
+        const int f = vertex_faces_[j];
+        // S_f n_f of each of the vertex's faces that a flux holds (0 for the others).
+        const double s = held_[f] ? mesh.face_length[f] : 0.0;
+        const double nx = mesh.face_normal_x[f], ny = mesh.face_normal_y[f];
+        entry_x_[j] = s * nx;
+        entry_y_[j] = s * ny;
+        xx += s * nx * nx;
+        xy += s * nx * ny;
+        yy += s * ny * ny;
+        length += s;
+      }
+      const VertexConstraint c = mesh.vertex_constraint[static_cast<std::size_t>(v)];
+      slide_x = slide_x && c != VertexConstraint::on_x_wall && c != VertexConstraint::corner;
+      slide_y = slide_y && c != VertexConstraint::on_y_wall && c != VertexConstraint::corner;
+    }
+    xx += kAffineRegularisation * length;
+    yy += kAffineRegularisation * length;
+    double* inverse = &cluster_inverse_[3 * k];
+    inverse[0] = inverse[1] = inverse[2] = 0.0;
+    const double determinant = xx * yy - xy * xy;
+    if (slide_x && slide_y && determinant > 0.0) {
+      inverse[0] = yy / determinant;
+      inverse[1] = -xy / determinant;
+      inverse[2] = xx / determinant;
+    } else if (slide_x && !slide_y && xx > 0.0) {
+      inverse[0] = 1.0 / xx;  // along its wall only
+    } else if (slide_y && !slide_x && yy > 0.0) {
+      inverse[2] = 1.0 / yy;
+    }
+  }
+  step_x_.assign(n_vertices, 0.0);
+  step_y_.assign(n_vertices, 0.0);
+  for (int sweep = 0; sweep < kSweeps; ++sweep) {
+    // (In the first sweep nothing is corrected yet: what is left is the shortfall.)
+    const std::vector<double>& left = sweep == 0 ? shortfall_ : residual_;
+    if (sweep > 0) {
+#pragma omp parallel for schedule(guided)
+      for (long f = 0; f < n_faces; ++f) {
+        const int a = mesh.face_vertex_a[f], b = mesh.face_vertex_b[f];
+        residual_[f] = shortfall_[f] - 0.5 * ((step_x_[a] + step_x_[b]) * mesh.face_normal_x[f] +
+                                              (step_y_[a] + step_y_[b]) * mesh.face_normal_y[f]);
+      }
+    }
+#pragma omp parallel for schedule(guided)
+    for (long k = 0; k < n_clusters; ++k) {
+      double bx = 0.0, by = 0.0;
+      for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
+        const int v = cluster_members_[m];
+        for (int j = vertex_face_offset_[v]; j < vertex_face_offset_[v + 1]; ++j) {
+          const double r = left[vertex_faces_[j]];
+          bx += entry_x_[j] * r;
+          by += entry_y_[j] * r;
+        }
+      }
+      const double* inverse = &cluster_inverse_[3 * k];
+      const double dx = inverse[0] * bx + inverse[1] * by, dy = inverse[1] * bx + inverse[2] * by;
+      for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
+        const int v = cluster_members_[m];
+        step_x_[v] += dx;
+        step_y_[v] += dy;
+      }
+    }
+  }
+#pragma omp parallel for schedule(guided)
+  for (long v = 0; v < n_vertices; ++v) {
+    mesh.vertex_offset_x[v] += step_x_[v];
+    mesh.vertex_offset_y[v] += step_y_[v];
+  }
+}
+
+bool VertexMotion::move(const PointPositions& points, std::span<const double> face_displacement,
+                        std::span<const std::uint8_t> may_tangle, Mesh& mesh) {
+  const auto n_vertices = static_cast<long>(mesh.n_vertices());
+  const bool correct = !face_displacement.empty();
+  if (correct && !faces_known_) find_vertex_faces(mesh);
+  affine_x_.resize(n_vertices);
+  affine_y_.resize(n_vertices);
+  affine_step_x_.resize(n_vertices);
+  affine_step_y_.resize(n_vertices);
+  // The affine motion: each vertex where its triangle's moved points put it.
+#pragma omp parallel for schedule(guided)
+  for (long v = 0; v < n_vertices; ++v) {
+    double x = 0.0, y = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const int p = mesh.vertex_point[3 * v + j];
+      const double w = mesh.vertex_weight[3 * v + j];
+      x += w * points.x[p];
+      y += w * points.y[p];
+    }
+    affine_x_[v] = x;
+    affine_y_[v] = y;
+    // Its affine displacement in this step: from where the affine motion had put it (its
+    // position less its offset), none across the wall it lies on.
+    const VertexConstraint c = mesh.vertex_constraint[v];
+    const bool fixed_x = c == VertexConstraint::on_x_wall || c == VertexConstraint::corner;
+    const bool fixed_y = c == VertexConstraint::on_y_wall || c == VertexConstraint::corner;
+    affine_step_x_[v] = fixed_x ? 0.0 : x - (mesh.vertex_x[v] - mesh.vertex_offset_x[v]);
+    affine_step_y_[v] = fixed_y ? 0.0 : y - (mesh.vertex_y[v] - mesh.vertex_offset_y[v]);
+  }
+  if (correct) correct_toward_fluxes(face_displacement, mesh);
+#pragma omp parallel for schedule(guided)
+  for (long v = 0; v < n_vertices; ++v) {
+    // A wall vertex slides along its wall: keep its coordinate normal to the wall; a corner
+    // vertex stays put.
+    const VertexConstraint constraint = mesh.vertex_constraint[v];
+    if (constraint == VertexConstraint::corner) continue;
+    if (constraint != VertexConstraint::on_x_wall) mesh.vertex_x[v] = affine_x_[v] + mesh.vertex_offset_x[v];
+    if (constraint != VertexConstraint::on_y_wall) mesh.vertex_y[v] = affine_y_[v] + mesh.vertex_offset_y[v];
+  }
+  return compute_face_and_cell_geometry(points, mesh, may_tangle);
+}
+
+}  // namespace tessera
