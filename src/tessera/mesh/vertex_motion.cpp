@@ -78,7 +78,6 @@ void VertexMotion::find_vertex_faces(const Mesh& mesh) {
 // (a vertex alone would leave about a third: three faces, two coordinates); the sweeps share
 // it with the faces' other vertices.
 void VertexMotion::correct_toward_fluxes(std::span<const double> face_displacement, Mesh& mesh) {
-  const auto n_vertices = static_cast<long>(mesh.n_vertices());
   const auto n_faces = static_cast<long>(mesh.n_faces());
   const auto n_clusters = static_cast<long>(cluster_start_.size()) - 1;
   shortfall_.resize(n_faces);
@@ -86,6 +85,10 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
   residual_.resize(n_faces);
   entry_x_.resize(vertex_faces_.size());
   entry_y_.resize(vertex_faces_.size());
+  cluster_inverse_.resize(3 * n_clusters);
+  held_cluster_.resize(n_clusters);
+  step_x_.resize(mesh.n_vertices());
+  step_y_.resize(mesh.n_vertices());
 #pragma omp parallel for schedule(guided)
   for (long f = 0; f < n_faces; ++f) {
     const double target = face_displacement[f];
@@ -99,12 +102,12 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
     const double dy = 0.5 * (affine_step_y_[a] + affine_step_y_[b]);
     shortfall_[f] = target - (dx * mesh.face_normal_x[f] + dy * mesh.face_normal_y[f]);
   }
-  // Each cluster's normal matrix, sum_f S_f n n^T + alpha (sum_f S_f) I over its vertices'
-  // faces, inverted, with the rows a wall holds fixed left out.
-  cluster_inverse_.resize(3 * n_clusters);
+  // The first sweep, with each cluster's normal matrix, sum_f S_f n n^T + alpha (sum_f S_f) I
+  // over its vertices' faces, inverted (the rows a wall holds fixed left out) and kept for the
+  // next: nothing is corrected yet, so what its faces fall short is the shortfall.
 #pragma omp parallel for schedule(guided)
   for (long k = 0; k < n_clusters; ++k) {
-    double xx = 0.0, xy = 0.0, yy = 0.0, length = 0.0;
+    double xx = 0.0, xy = 0.0, yy = 0.0, length = 0.0, bx = 0.0, by = 0.0;
     bool slide_x = true, slide_y = true;  // free to move along x, along y
     for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
       const int v = cluster_members_[m];
@@ -119,11 +122,14 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
         xy += s * nx * ny;
         yy += s * ny * ny;
         length += s;
+        bx += entry_x_[j] * shortfall_[f];
+        by += entry_y_[j] * shortfall_[f];
       }
       const VertexConstraint c = mesh.vertex_constraint[static_cast<std::size_t>(v)];
       slide_x = slide_x && c != VertexConstraint::on_x_wall && c != VertexConstraint::corner;
       slide_y = slide_y && c != VertexConstraint::on_y_wall && c != VertexConstraint::corner;
     }
+    held_cluster_[k] = length > 0.0 ? 1 : 0;
     xx += kAffineRegularisation * length;
     yy += kAffineRegularisation * length;
     double* inverse = &cluster_inverse_[3 * k];
@@ -138,27 +144,28 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
     } else if (slide_y && !slide_x && yy > 0.0) {
       inverse[2] = 1.0 / yy;
     }
+    const double dx = inverse[0] * bx + inverse[1] * by, dy = inverse[1] * bx + inverse[2] * by;
+    for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
+      step_x_[cluster_members_[m]] = dx;
+      step_y_[cluster_members_[m]] = dy;
+    }
   }
-  step_x_.assign(n_vertices, 0.0);
-  step_y_.assign(n_vertices, 0.0);
-  for (int sweep = 0; sweep < kSweeps; ++sweep) {
-    // (In the first sweep nothing is corrected yet: what is left is the shortfall.)
-    const std::vector<double>& left = sweep == 0 ? shortfall_ : residual_;
-    if (sweep > 0) {
+  for (int sweep = 1; sweep < kSweeps; ++sweep) {
 #pragma omp parallel for schedule(guided)
-      for (long f = 0; f < n_faces; ++f) {
-        const int a = mesh.face_vertex_a[f], b = mesh.face_vertex_b[f];
-        residual_[f] = shortfall_[f] - 0.5 * ((step_x_[a] + step_x_[b]) * mesh.face_normal_x[f] +
-                                              (step_y_[a] + step_y_[b]) * mesh.face_normal_y[f]);
-      }
+    for (long f = 0; f < n_faces; ++f) {
+      if (!held_[f]) continue;  // (its weight is 0)
+      const int a = mesh.face_vertex_a[f], b = mesh.face_vertex_b[f];
+      residual_[f] = shortfall_[f] - 0.5 * ((step_x_[a] + step_x_[b]) * mesh.face_normal_x[f] +
+                                            (step_y_[a] + step_y_[b]) * mesh.face_normal_y[f]);
     }
 #pragma omp parallel for schedule(guided)
     for (long k = 0; k < n_clusters; ++k) {
+      if (!held_cluster_[k]) continue;  // no face holds it (void, or no vertex): no correction
       double bx = 0.0, by = 0.0;
       for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
         const int v = cluster_members_[m];
         for (int j = vertex_face_offset_[v]; j < vertex_face_offset_[v + 1]; ++j) {
-          const double r = left[vertex_faces_[j]];
+          const double r = residual_[vertex_faces_[j]];
           bx += entry_x_[j] * r;
           by += entry_y_[j] * r;
         }
@@ -166,16 +173,10 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
       const double* inverse = &cluster_inverse_[3 * k];
       const double dx = inverse[0] * bx + inverse[1] * by, dy = inverse[1] * bx + inverse[2] * by;
       for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
-        const int v = cluster_members_[m];
-        step_x_[v] += dx;
-        step_y_[v] += dy;
+        step_x_[cluster_members_[m]] += dx;
+        step_y_[cluster_members_[m]] += dy;
       }
     }
-  }
-#pragma omp parallel for schedule(guided)
-  for (long v = 0; v < n_vertices; ++v) {
-    mesh.vertex_offset_x[v] += step_x_[v];
-    mesh.vertex_offset_y[v] += step_y_[v];
   }
 }
 
@@ -211,6 +212,10 @@ bool VertexMotion::move(const PointPositions& points, std::span<const double> fa
   if (correct) correct_toward_fluxes(face_displacement, mesh);
 #pragma omp parallel for schedule(guided)
   for (long v = 0; v < n_vertices; ++v) {
+    if (correct) {
+      mesh.vertex_offset_x[v] += step_x_[v];
+      mesh.vertex_offset_y[v] += step_y_[v];
+    }
     // A wall vertex slides along its wall: keep its coordinate normal to the wall; a corner
     // vertex stays put.
     const VertexConstraint constraint = mesh.vertex_constraint[v];

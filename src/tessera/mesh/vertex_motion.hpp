@@ -48,6 +48,7 @@ class VertexMotion {
   std::vector<double> residual_;                        // per face: what is left of r_f
   std::vector<double> entry_x_, entry_y_;               // per vertex face: S_f n_f, or 0
   std::vector<double> cluster_inverse_;                 // per cluster: its normal matrix, inverted
+  std::vector<std::uint8_t> held_cluster_;              // per cluster: some face holds it
   std::vector<double> step_x_, step_y_;                 // per vertex: this step's correction
 };
 
