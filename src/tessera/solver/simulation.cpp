@@ -317,27 +317,25 @@ double Simulation::step(double max_dt) {
 
 // How far each face moves along its normal in the step, dt u*, as the flux moved the cells'
 // thermodynamic volumes (eq. 29): the material's view at a free surface, the mean of the two
-// sides' where a face parted; nothing (NaN) between void cells and on the boundary, where no
-// flux holds the face (mesh/vertex_motion.hpp).
+// sides' where a face parted; nothing (NaN) on the boundary and between kinematic void cells,
+// where no flux holds the face (mesh/vertex_motion.hpp; the paper's void has fluxes).
 void Simulation::set_face_displacements(double dt) {
   const auto n_faces = static_cast<long>(mesh_.n_faces());
   face_displacement_.resize(n_faces);
   const std::vector<double>& left_view = hydro_.face_velocity();
   const std::vector<double>& right_view = hydro_.face_velocity_right();
+  const bool waves_in_void = void_has_waves();
 #pragma omp parallel for schedule(guided)
   for (long f = 0; f < n_faces; ++f) {
     const int l = mesh_.face_left[f];
     const bool left_void = particles_.is_void[l] != 0;
-    const bool right_void = !mesh_.is_boundary_face(f) && particles_.is_void[mesh_.particle_of(mesh_.face_right[f])] != 0;
-    double u = std::numeric_limits<double>::quiet_NaN();
-    if (mesh_.is_boundary_face(f) || (left_void && right_void))
-      ;  // nothing holds the face
-    else if (left_void)
-      u = right_view[f];
-    else if (right_void)
-      u = left_view[f];
-    else
-      u = 0.5 * (left_view[f] + right_view[f]);
+    const bool right_void =
+        !mesh_.is_boundary_face(f) && particles_.is_void[mesh_.particle_of(mesh_.face_right[f])] != 0;
+    const bool held = !mesh_.is_boundary_face(f) && !(left_void && right_void && !waves_in_void);
+    const double u = !held ? std::numeric_limits<double>::quiet_NaN()
+                     : left_void == right_void ? 0.5 * (left_view[f] + right_view[f])
+                     : left_void               ? right_view[f]
+                                               : left_view[f];
     face_displacement_[f] = dt * u;
   }
 }
