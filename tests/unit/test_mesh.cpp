@@ -187,6 +187,37 @@ TEST(VoronoiMesh, CellsAllowedToTangleOnlyAmongThemselves) {
   EXPECT_FALSE(VertexMotion().move(b.points, {}, may_tangle, b.mesh));
 }
 
+// A sliver face at a free surface (between a cell that may tangle, the kinematic void, and
+// one that may not) may turn over; a longer one, or a sliver between two material cells, may
+// not (mesh/geometry.hpp).
+TEST(VoronoiMesh, ASliverFaceAtAFreeSurfaceMayTurnOver) {
+  const Domain d{0.0, 1.0, 0.0, 1.0};
+  const Particles p = jittered_lattice(d, 10, 10, 1e-7, 3);  // nearly co-circular: slivers
+  Built b = build(p, d);
+  long sliver = -1;
+  for (std::size_t f = 0; f < b.mesh.n_faces() && sliver < 0; ++f)
+    if (!b.mesh.is_boundary_face(f) && b.mesh.face_length[f] < 1e-4 * 0.1) sliver = static_cast<long>(f);
+  ASSERT_GE(sliver, 0);
+  const int l = b.mesh.face_left[sliver], r = b.mesh.face_right[sliver];
+  // Turn it over: its two vertices trade places (they are within 1e-5 of the spacing).
+  const int va = b.mesh.face_vertex_a[sliver], vb = b.mesh.face_vertex_b[sliver];
+  std::swap(b.mesh.vertex_x[va], b.mesh.vertex_x[vb]);
+  std::swap(b.mesh.vertex_y[va], b.mesh.vertex_y[vb]);
+  std::vector<std::uint8_t> may_tangle(p.size(), 0);
+  EXPECT_FALSE(compute_face_and_cell_geometry(b.points, b.mesh, may_tangle));  // two materials
+  may_tangle[static_cast<std::size_t>(r)] = 1;  // its right cell void: a free surface
+  EXPECT_TRUE(compute_face_and_cell_geometry(b.points, b.mesh, may_tangle));
+  // The same face turned over at a tenth of its points' distance is no sliver.
+  const double ex = b.mesh.vertex_x[va] - b.mesh.vertex_x[vb], ey = b.mesh.vertex_y[va] - b.mesh.vertex_y[vb];
+  const double join = std::hypot(b.points.x[r] - b.points.x[l], b.points.y[r] - b.points.y[l]);
+  const double stretch = 0.05 * join / std::hypot(ex, ey);
+  b.mesh.vertex_x[va] += stretch * ex;
+  b.mesh.vertex_y[va] += stretch * ey;
+  b.mesh.vertex_x[vb] -= stretch * ex;
+  b.mesh.vertex_y[vb] -= stretch * ey;
+  EXPECT_FALSE(compute_face_and_cell_geometry(b.points, b.mesh, may_tangle));
+}
+
 // The error a mesh of these particles stops with (empty if none).
 std::string mesh_error(const Particles& p, const Domain& d) {
   Mesh m;

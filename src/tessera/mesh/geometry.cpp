@@ -4,6 +4,11 @@
 
 namespace tessera {
 
+namespace {
+// A face at a free surface shorter than this fraction of its two points' distance may turn over.
+constexpr double kSurfaceSliver = 1e-2;
+}  // namespace
+
 void update_point_positions(const Particles& particles, const Mesh& mesh, PointPositions& points) {
   const std::size_t n = mesh.n_cells, n_points = mesh.n_points();
   points.x.resize(n_points);
@@ -68,7 +73,16 @@ bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
         dy * (points.x[r] - points.x[l]) - dx * (points.y[r] - points.y[l]);
     const bool free_face =
         tangle_allowed(l) && (mesh.is_boundary_face(f) || tangle_allowed(mesh.particle_of(r)));
-    valid = valid && (separation > 0.0 || free_face);
+    // A free surface's face (between a cell that may tangle and one that may not) may turn
+    // over while it is a sliver of its points' distance: it carries no force (p* = 0, criterion
+    // ii) and a volume flux of its length, and its two vertices, corrected each toward its own
+    // faces' fluxes (mesh/vertex_motion.hpp), part where it had nearly shrunk to a point.
+    const bool sliver_at_surface =
+        !mesh.is_boundary_face(f) && tangle_allowed(l) != tangle_allowed(mesh.particle_of(r)) &&
+        length * length < kSurfaceSliver * kSurfaceSliver *
+                              ((points.x[r] - points.x[l]) * (points.x[r] - points.x[l]) +
+                               (points.y[r] - points.y[l]) * (points.y[r] - points.y[l]));
+    valid = valid && (separation > 0.0 || free_face || sliver_at_surface);
   }
   const auto n_cells = static_cast<long>(mesh.n_cells);
   mesh.cell_area.resize(n_cells);
