@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "tessera/diagnostics/totals.hpp"
@@ -85,6 +86,41 @@ TEST(Void, BlockAtRestInVoidStaysAtRest) {
     if (!sim.particles().is_void[i])
       fastest = std::max(fastest, std::hypot(sim.particles().u[i], sim.particles().v[i]));
   RecordProperty("largest_surface_volume_error", std::to_string(worst));
+  EXPECT_LT(fastest, 1e-9 * kC0);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_NEAR(compute_totals(sim.particles()).total_energy, start.total_energy, 1e-10 + 1e-10 * start.total_energy);
+}
+
+// The same with the paper's void (section 3.5, `[void] motion = "paper"`): a fluid with
+// aluminium's equation of state, its flow and its Riemann problems, the block's surface held
+// by the piston of eqs. (47)-(48), and the faces between void cells holding their vertices
+// too (mesh/vertex_motion.hpp). The stirred void's pressure may still exert no force on the
+// block (criterion ii), and the piston keeps its surface cells within 1 % of their volume.
+TEST(Void, PaperVoidStirredAroundABlockAtRestExertsNoForce) {
+  VoidProblem s = block_in_void(Domain{0, 0.02, 0, 0.02}, Domain{0.005, 0.015, 0.005, 0.015}, 1e-3, 0.2, 0.0);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> stir(0.0, 1e8 / kRho0);
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (s.particles.is_void[i]) s.particles.internal_energy[i] = stir(rng);
+  RunControl run;
+  run.end_time = 1.0;
+  run.mesh_rebuild_every = 5;
+  run.void_control.motion = VoidMotion::paper;
+  run.void_control.flow_time = 1e-5;
+  Simulation sim(s.domain, aluminium_and_void(3e8), s.particles, run);
+  const Totals start = compute_totals(sim.particles());
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    sim.step(1e30);
+    if (k % 20 == 0) worst = std::max(worst, largest_surface_volume_error(sim));
+  }
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (!sim.particles().is_void[i])
+      fastest = std::max(fastest, std::hypot(sim.particles().u[i], sim.particles().v[i]));
+  RecordProperty("largest_surface_volume_error", std::to_string(worst));
+  std::printf("paper void: fastest solid %.3g m/s, largest surface V_ERR %.4f %%, %ld rebuilds\n",
+              fastest, 100.0 * worst, sim.rebuild_count());
   EXPECT_LT(fastest, 1e-9 * kC0);
   EXPECT_LT(worst, 0.01);
   EXPECT_NEAR(compute_totals(sim.particles()).total_energy, start.total_energy, 1e-10 + 1e-10 * start.total_energy);
