@@ -61,10 +61,16 @@ double largest_surface_volume_error(const Simulation& sim) {
   return tessera::largest_surface_volume_error(sim.mesh(), sim.coordinates(), sim.particles());
 }
 
-TEST(Void, BlockAtRestInVoidStaysAtRest) {
-  // The void is stirred (random pressures up to 0.1 GPa) while the block is at rest: the void
-  // sloshes about, but it may exert no force on the block (criterion ii), and its piston must
-  // keep the block's surface cells at their volume (criterion iii).
+// A block at rest in a stirred void (random pressures up to 0.1 GPa), run for `steps` steps
+// with the void moving as `motion` says: the fastest speed in the block, the largest surface
+// volumetric error (every `every` steps) and the total energy before and after.
+struct StirredVoidRun {
+  double fastest_solid = 0.0, worst_surface_error = 0.0;
+  double energy_before = 0.0, energy_after = 0.0;
+  long rebuilds = 0;
+};
+
+StirredVoidRun block_at_rest_in_stirred_void(VoidMotion motion, int steps, int every) {
   VoidProblem s = block_in_void(Domain{0, 0.02, 0, 0.02}, Domain{0.005, 0.015, 0.005, 0.015}, 1e-3, 0.2, 0.0);
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> stir(0.0, 1e8 / kRho0);  // (gamma0 - 1) rho e up to 0.1 GPa
@@ -73,22 +79,32 @@ TEST(Void, BlockAtRestInVoidStaysAtRest) {
   RunControl run;
   run.end_time = 1.0;
   run.mesh_rebuild_every = 5;
+  run.void_control.motion = motion;
   run.void_control.flow_time = 1e-5;
   Simulation sim(s.domain, aluminium_and_void(3e8), s.particles, run);
-  const Totals start = compute_totals(sim.particles());
-  double worst = 0.0;
-  for (int k = 0; k < 10000; ++k) {
+  StirredVoidRun r;
+  r.energy_before = compute_totals(sim.particles()).total_energy;
+  for (int k = 0; k < steps; ++k) {
     sim.step(1e30);
-    if (k % 100 == 0) worst = std::max(worst, largest_surface_volume_error(sim));
+    if (k % every == 0) r.worst_surface_error = std::max(r.worst_surface_error, largest_surface_volume_error(sim));
   }
-  double fastest = 0.0;
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     if (!sim.particles().is_void[i])
-      fastest = std::max(fastest, std::hypot(sim.particles().u[i], sim.particles().v[i]));
-  RecordProperty("largest_surface_volume_error", std::to_string(worst));
-  EXPECT_LT(fastest, 1e-9 * kC0);
-  EXPECT_LT(worst, 0.01);
-  EXPECT_NEAR(compute_totals(sim.particles()).total_energy, start.total_energy, 1e-10 + 1e-10 * start.total_energy);
+      r.fastest_solid = std::max(r.fastest_solid, std::hypot(sim.particles().u[i], sim.particles().v[i]));
+  r.energy_after = compute_totals(sim.particles()).total_energy;
+  r.rebuilds = sim.rebuild_count();
+  return r;
+}
+
+TEST(Void, BlockAtRestInVoidStaysAtRest) {
+  // The void is stirred while the block is at rest: the void sloshes about, but it may exert
+  // no force on the block (criterion ii), and its piston must keep the block's surface cells
+  // at their volume (criterion iii).
+  const StirredVoidRun r = block_at_rest_in_stirred_void(VoidMotion::kinematic, 10000, 100);
+  RecordProperty("largest_surface_volume_error", std::to_string(r.worst_surface_error));
+  EXPECT_LT(r.fastest_solid, 1e-9 * kC0);
+  EXPECT_LT(r.worst_surface_error, 0.01);
+  EXPECT_NEAR(r.energy_after, r.energy_before, 1e-10 + 1e-10 * r.energy_before);
 }
 
 // The same with the paper's void (section 3.5, `[void] motion = "paper"`): a fluid with
@@ -97,33 +113,13 @@ TEST(Void, BlockAtRestInVoidStaysAtRest) {
 // too (mesh/vertex_motion.hpp). The stirred void's pressure may still exert no force on the
 // block (criterion ii), and the piston keeps its surface cells within 1 % of their volume.
 TEST(Void, PaperVoidStirredAroundABlockAtRestExertsNoForce) {
-  VoidProblem s = block_in_void(Domain{0, 0.02, 0, 0.02}, Domain{0.005, 0.015, 0.005, 0.015}, 1e-3, 0.2, 0.0);
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> stir(0.0, 1e8 / kRho0);
-  for (std::size_t i = 0; i < s.particles.size(); ++i)
-    if (s.particles.is_void[i]) s.particles.internal_energy[i] = stir(rng);
-  RunControl run;
-  run.end_time = 1.0;
-  run.mesh_rebuild_every = 5;
-  run.void_control.motion = VoidMotion::paper;
-  run.void_control.flow_time = 1e-5;
-  Simulation sim(s.domain, aluminium_and_void(3e8), s.particles, run);
-  const Totals start = compute_totals(sim.particles());
-  double worst = 0.0;
-  for (int k = 0; k < 2000; ++k) {
-    sim.step(1e30);
-    if (k % 20 == 0) worst = std::max(worst, largest_surface_volume_error(sim));
-  }
-  double fastest = 0.0;
-  for (std::size_t i = 0; i < sim.particles().size(); ++i)
-    if (!sim.particles().is_void[i])
-      fastest = std::max(fastest, std::hypot(sim.particles().u[i], sim.particles().v[i]));
-  RecordProperty("largest_surface_volume_error", std::to_string(worst));
+  const StirredVoidRun r = block_at_rest_in_stirred_void(VoidMotion::paper, 2000, 20);
+  RecordProperty("largest_surface_volume_error", std::to_string(r.worst_surface_error));
   std::printf("paper void: fastest solid %.3g m/s, largest surface V_ERR %.4f %%, %ld rebuilds\n",
-              fastest, 100.0 * worst, sim.rebuild_count());
-  EXPECT_LT(fastest, 1e-9 * kC0);
-  EXPECT_LT(worst, 0.01);
-  EXPECT_NEAR(compute_totals(sim.particles()).total_energy, start.total_energy, 1e-10 + 1e-10 * start.total_energy);
+              r.fastest_solid, 100.0 * r.worst_surface_error, r.rebuilds);
+  EXPECT_LT(r.fastest_solid, 1e-9 * kC0);
+  EXPECT_LT(r.worst_surface_error, 0.01);
+  EXPECT_NEAR(r.energy_after, r.energy_before, 1e-10 + 1e-10 * r.energy_before);
 }
 
 TEST(Void, BlockFlyingThroughVoidFeelsNoDrag) {

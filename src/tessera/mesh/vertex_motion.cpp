@@ -75,7 +75,7 @@ void VertexMotion::find_vertex_faces(const Mesh& mesh) {
 // on the faces as they were at level n), then kSweeps damped block-Jacobi sweeps of the least
 // squares over all faces, min sum_f S_f (n_f . (c_a + c_b) / 2 - r_f)^2 + alpha |c|^2: each
 // cluster of vertices takes the least-squares correction of what its faces still fall short
-// (a vertex alone would leave about a third: three faces, two coordinates); the sweeps share
+// (a vertex alone would leave about 40 %: three faces, two coordinates); the sweeps share
 // it with the faces' other vertices.
 void VertexMotion::correct_toward_fluxes(std::span<const double> face_displacement, Mesh& mesh) {
   const auto n_faces = static_cast<long>(mesh.n_faces());

@@ -3,11 +3,12 @@
 // vertex is carried by the affine motion of its Delaunay triangle's three points, then
 // corrected so that the faces it bounds sweep, in the step, the area their fluxes give the
 // cells' thermodynamic volumes: a face whose normal velocity in the flux was u* (eq. 29) moves
-// by dt u* along its normal. Each vertex takes the least-squares correction over its faces,
-//   min_d  sum_f S_f (d . n_f - r_f)^2 + alpha (sum_f S_f) |d|^2,
-// with r_f what the face's affine motion fell short of dt u*, so that where the flow is affine
-// about the vertex (r = 0) it is the affine motion exactly, and elsewhere the geometric volume
-// (the polygon's area) keeps to the thermodynamic one m / rho (the volumetric error, eq. 46).
+// by dt u* along its normal. The corrections c solve, by two damped block-Jacobi sweeps,
+//   min_c  sum_f S_f (n_f . (c_a + c_b) / 2 - r_f)^2 + alpha |c|^2
+// over all faces f (vertices a, b), with r_f what the face's affine motion fell short of dt u*,
+// so that where the flow is affine (r = 0) it is the affine motion exactly, and elsewhere the
+// geometric volume (the polygon's area) keeps to the thermodynamic one m / rho (the volumetric
+// error, eq. 46).
 #include <cstdint>
 #include <span>
 #include <vector>
