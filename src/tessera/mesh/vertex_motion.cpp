@@ -67,6 +67,34 @@ void VertexMotion::find_vertex_faces(const Mesh& mesh) {
   compressed_rows(
       n_vertices, static_cast<long>(n_vertices), [&](long v) { return mesh.vertex_cluster[v]; },
       cluster_start_, cluster_members_, next_);
+  // Each cluster's faces, its vertices' rows one after the other (a face joining two of its
+  // vertices comes twice), and which ways a wall leaves it free to move.
+  const auto n_clusters = static_cast<long>(n_vertices);
+  cluster_face_offset_.resize(n_vertices + 1);
+  cluster_face_offset_[0] = 0;
+  for (long k = 0; k < n_clusters; ++k) {
+    int count = 0;
+    for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
+      const int v = cluster_members_[m];
+      count += vertex_face_offset_[v + 1] - vertex_face_offset_[v];
+    }
+    cluster_face_offset_[k + 1] = cluster_face_offset_[k] + count;
+  }
+  cluster_faces_.resize(static_cast<std::size_t>(cluster_face_offset_[n_vertices]));
+  cluster_slides_.resize(n_vertices);
+#pragma omp parallel for schedule(guided)
+  for (long k = 0; k < n_clusters; ++k) {
+    int j = cluster_face_offset_[k];
+    bool slide_x = true, slide_y = true;  // free to move along x, along y
+    for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
+      const int v = cluster_members_[m];
+      for (int i = vertex_face_offset_[v]; i < vertex_face_offset_[v + 1]; ++i) cluster_faces_[j++] = vertex_faces_[i];
+      const VertexConstraint c = mesh.vertex_constraint[static_cast<std::size_t>(v)];
+      slide_x = slide_x && c != VertexConstraint::on_x_wall && c != VertexConstraint::corner;
+      slide_y = slide_y && c != VertexConstraint::on_y_wall && c != VertexConstraint::corner;
+    }
+    cluster_slides_[k] = static_cast<std::uint8_t>((slide_x ? 1 : 0) | (slide_y ? 2 : 0));
+  }
   faces_known_ = true;
 }
 
@@ -83,8 +111,8 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
   shortfall_.resize(n_faces);
   held_.resize(n_faces);
   residual_.resize(n_faces);
-  entry_x_.resize(vertex_faces_.size());
-  entry_y_.resize(vertex_faces_.size());
+  entry_x_.resize(cluster_faces_.size());
+  entry_y_.resize(cluster_faces_.size());
   cluster_inverse_.resize(3 * n_clusters);
   held_cluster_.resize(n_clusters);
   step_x_.resize(mesh.n_vertices());
@@ -108,27 +136,21 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
 #pragma omp parallel for schedule(guided)
   for (long k = 0; k < n_clusters; ++k) {
     double xx = 0.0, xy = 0.0, yy = 0.0, length = 0.0, bx = 0.0, by = 0.0;
-    bool slide_x = true, slide_y = true;  // free to move along x, along y
-    for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
-      const int v = cluster_members_[m];
-      for (int j = vertex_face_offset_[v]; j < vertex_face_offset_[v + 1]; ++j) {
-        const int f = vertex_faces_[j];
-        // S_f n_f of each of the vertex's faces that a flux holds (0 for the others).
-        const double s = held_[f] ? mesh.face_length[f] : 0.0;
-        const double nx = mesh.face_normal_x[f], ny = mesh.face_normal_y[f];
-        entry_x_[j] = s * nx;
-        entry_y_[j] = s * ny;
-        xx += s * nx * nx;
-        xy += s * nx * ny;
-        yy += s * ny * ny;
-        length += s;
-        bx += entry_x_[j] * shortfall_[f];
-        by += entry_y_[j] * shortfall_[f];
-      }
-      const VertexConstraint c = mesh.vertex_constraint[static_cast<std::size_t>(v)];
-      slide_x = slide_x && c != VertexConstraint::on_x_wall && c != VertexConstraint::corner;
-      slide_y = slide_y && c != VertexConstraint::on_y_wall && c != VertexConstraint::corner;
+    for (int j = cluster_face_offset_[k]; j < cluster_face_offset_[k + 1]; ++j) {
+      const int f = cluster_faces_[j];
+      // S_f n_f of each of the cluster's faces that a flux holds (0 for the others).
+      const double s = held_[f] ? mesh.face_length[f] : 0.0;
+      const double nx = mesh.face_normal_x[f], ny = mesh.face_normal_y[f];
+      entry_x_[j] = s * nx;
+      entry_y_[j] = s * ny;
+      xx += s * nx * nx;
+      xy += s * nx * ny;
+      yy += s * ny * ny;
+      length += s;
+      bx += entry_x_[j] * shortfall_[f];
+      by += entry_y_[j] * shortfall_[f];
     }
+    const bool slide_x = (cluster_slides_[k] & 1) != 0, slide_y = (cluster_slides_[k] & 2) != 0;
     held_cluster_[k] = length > 0.0 ? 1 : 0;
     xx += kAffineRegularisation * length;
     yy += kAffineRegularisation * length;
@@ -162,13 +184,10 @@ void VertexMotion::correct_toward_fluxes(std::span<const double> face_displaceme
     for (long k = 0; k < n_clusters; ++k) {
       if (!held_cluster_[k]) continue;  // no face holds it (void, or no vertex): no correction
       double bx = 0.0, by = 0.0;
-      for (int m = cluster_start_[k]; m < cluster_start_[k + 1]; ++m) {
-        const int v = cluster_members_[m];
-        for (int j = vertex_face_offset_[v]; j < vertex_face_offset_[v + 1]; ++j) {
-          const double r = residual_[vertex_faces_[j]];
-          bx += entry_x_[j] * r;
-          by += entry_y_[j] * r;
-        }
+      for (int j = cluster_face_offset_[k]; j < cluster_face_offset_[k + 1]; ++j) {
+        const double r = residual_[cluster_faces_[j]];
+        bx += entry_x_[j] * r;
+        by += entry_y_[j] * r;
       }
       const double* inverse = &cluster_inverse_[3 * k];
       const double dx = inverse[0] * bx + inverse[1] * by, dy = inverse[1] * bx + inverse[2] * by;

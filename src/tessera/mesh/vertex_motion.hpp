@@ -41,13 +41,15 @@ class VertexMotion {
   bool faces_known_ = false;  // the rows below are the mesh's
   std::vector<int> vertex_face_offset_, vertex_faces_;  // compressed rows: each vertex's faces
   std::vector<int> cluster_start_, cluster_members_;    // compressed rows: each cluster's vertices
+  std::vector<int> cluster_face_offset_, cluster_faces_; // compressed rows: each cluster's faces
+  std::vector<std::uint8_t> cluster_slides_;            // per cluster: free along x (1), y (2)
   std::vector<int> next_;                               // filling the rows
   std::vector<double> affine_x_, affine_y_;             // per vertex: its affine position
   std::vector<double> affine_step_x_, affine_step_y_;   // and its affine displacement
   std::vector<double> shortfall_;                       // per face: r_f
   std::vector<std::uint8_t> held_;                      // per face: a flux holds it
   std::vector<double> residual_;                        // per face: what is left of r_f
-  std::vector<double> entry_x_, entry_y_;               // per vertex face: S_f n_f, or 0
+  std::vector<double> entry_x_, entry_y_;               // per cluster face: S_f n_f, or 0
   std::vector<double> cluster_inverse_;                 // per cluster: its normal matrix, inverted
   std::vector<std::uint8_t> held_cluster_;              // per cluster: some face holds it
   std::vector<double> step_x_, step_y_;                 // per vertex: this step's correction

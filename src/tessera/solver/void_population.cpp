@@ -201,7 +201,10 @@ bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
                                  const Particles& particles) const {
   const auto n = static_cast<long>(mesh.n_cells);
   bool due = false;
-#pragma omp parallel for schedule(guided) reduction(|| : due)
+  // The work is in the void cells, which lie together in the index range: chunks on demand
+  // share it out (guided's first chunk, half the range, gave one thread all of it and two
+  // threads no speedup; solver/void_motion.cpp does the same).
+#pragma omp parallel for schedule(dynamic, 1024) reduction(|| : due)
   for (long c = 0; c < n; ++c)
     if (particles.is_void[c] &&
         crushed(mesh, points, kForcedRemovalShare * control.remove_fraction,
@@ -217,7 +220,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
   const auto n = static_cast<long>(mesh.n_cells);
   remove_.assign(n, 0);
   split_toward_vertex_.assign(n, -1);
-#pragma omp parallel for schedule(guided)
+#pragma omp parallel for schedule(dynamic, 1024)  // the work is in the void cells (above)
   for (long c = 0; c < n; ++c) {
     if (!particles.is_void[c]) continue;
     const int ci = static_cast<int>(c);
