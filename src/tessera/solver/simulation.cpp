@@ -251,6 +251,23 @@ double Simulation::step(double max_dt) {
   clock.lap(timings_.motion);
   // The mesh of the next level: convect the vertices, or rebuild (always after new inflow
   // layers, section 4.4, and after particles left through an outflow).
+  const bool particles_changed = exchange_boundary_particles();
+  ++counters_.steps_since_rebuild;
+  clock.lap(timings_.boundaries);
+  const bool rebuild = particles_changed ||
+                       counters_.steps_since_rebuild >= run_.mesh_rebuild_every ||
+                       !convect_mesh(dt);
+  clock.lap(timings_.mesh_motion);
+  if (rebuild) {
+    rebuild_next_mesh(!particles_changed);
+    clock.lap(timings_.mesh_rebuild);
+  }
+  return dt;
+}
+
+// Particles leave through the outflow sides and inflow layers come in; true when any came or
+// went (the mesh must then be built for the new set).
+bool Simulation::exchange_boundary_particles() {
   const std::size_t left =
       outflow_.remove_particles_at_sides(mesh_, particles_, counters_.boundary_flow);
   if (particles_.size() == 0)
@@ -259,60 +276,62 @@ double Simulation::step(double max_dt) {
         "left to simulate (lower run.end_time)",
         counters_.steps, counters_.time));
   counters_.outflow_removed += static_cast<long>(left);
-  const bool outflow_removed = left > 0;
   const bool inflow_added =
       inflow_.add_layers(particles_, materials_, &counters_.boundary_flow) > 0;
-  ++counters_.steps_since_rebuild;
-  clock.lap(timings_.boundaries);
-  bool rebuild = outflow_removed || inflow_added ||
-                 counters_.steps_since_rebuild >= run_.mesh_rebuild_every;
-  if (!rebuild) {
+  return left > 0 || inflow_added;
+}
+
+// The vertices convected to the particles' new positions, each face moved by its flux
+// (mesh/vertex_motion.hpp). False when the mesh must be rebuilt instead: a material face
+// turned over, or a void cell is being crushed (solver/void_population.hpp).
+bool Simulation::convect_mesh(double dt) {
+  update_point_positions(particles_, mesh_, points_);
+  // Kinematic void cells carry no fluxes: their faces with each other may invert between
+  // rebuilds (mesh/geometry.hpp); the materials' faces may not.
+  const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
+  set_face_displacements(dt);
+  const bool untangled =
+      vertex_motion_.move(points_, face_displacement_,
+                          kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
+                                         : std::span<const std::uint8_t>(),
+                          mesh_);
+  return untangled && !(has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
+                                                                  run_.void_control, particles_));
+}
+
+// The mesh built afresh for the particles where they are, with the void population adjusted
+// and the power weights updated (each may build it again). `same_particles`: none came or went
+// since the last build.
+void Simulation::rebuild_next_mesh(bool same_particles) {
+  // The same particles as the mesh's: keep the weights within its faces' margins at the
+  // particles' present positions.
+  if (run_.volume_matching.enabled && same_particles) {
     update_point_positions(particles_, mesh_, points_);
-    // Kinematic void cells carry no fluxes: their faces with each other may invert between
-    // rebuilds (mesh/geometry.hpp); the materials' faces may not.
-    const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
-    set_face_displacements(dt);
-    rebuild = !vertex_motion_.move(points_, face_displacement_,
-                                   kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
-                                                  : std::span<const std::uint8_t>(),
-                                   mesh_) ||
-              (has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
-                                                    run_.void_control, particles_));
+    volume_matching_.keep_margins(mesh_, points_, run_.volume_matching, particles_);
   }
-  clock.lap(timings_.mesh_motion);
-  if (rebuild) {
-    // The same particles as the mesh's (none came or went): keep the weights within its faces'
-    // margins at the particles' present positions.
-    if (run_.volume_matching.enabled && !outflow_removed && !inflow_added) {
-      update_point_positions(particles_, mesh_, points_);
-      volume_matching_.keep_margins(mesh_, points_, run_.volume_matching, particles_);
+  try {
+    rebuild_mesh();
+    // Void particles squeezed out or spread thin are removed or split; the mesh is then made
+    // again for the new set (solver/void_population.hpp).
+    if (has_void_) {
+      const VoidPopulationChange change =
+          void_population_.adjust(mesh_, points_, *coordinates_, run_.void_control, particles_);
+      counters_.void_removed += change.removed;
+      counters_.void_added += change.added;
+      if (change.any()) build_mesh();
     }
-    try {
-      rebuild_mesh();
-      // Void particles squeezed out or spread thin are removed or split; the mesh is then
-      // made again for the new set (solver/void_population.hpp).
-      if (has_void_) {
-        const VoidPopulationChange change =
-            void_population_.adjust(mesh_, points_, *coordinates_, run_.void_control, particles_);
-        counters_.void_removed += change.removed;
-        counters_.void_added += change.added;
-        if (change.any()) build_mesh();
-      }
-      if (run_.volume_matching.enabled) {
-        const double largest_error = volume_matching_.update_weights(
-            mesh_, points_, *coordinates_, run_.volume_matching, particles_);
-        // Void too close for a weight to put the face where the mass says is moved aside.
-        const long moved =
-            has_void_ ? volume_matching_.move_void_aside(mesh_, points_, domain_, particles_) : 0;
-        if (largest_error > run_.volume_matching.rebuild_above || moved > 0) build_mesh();
-      }
-    } catch (const PhysicsError& e) {
-      throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", counters_.steps,
-                                     counters_.time, e.what()));
+    if (run_.volume_matching.enabled) {
+      const double largest_error = volume_matching_.update_weights(
+          mesh_, points_, *coordinates_, run_.volume_matching, particles_);
+      // Void too close for a weight to put the face where the mass says is moved aside.
+      const long moved =
+          has_void_ ? volume_matching_.move_void_aside(mesh_, points_, domain_, particles_) : 0;
+      if (largest_error > run_.volume_matching.rebuild_above || moved > 0) build_mesh();
     }
-    clock.lap(timings_.mesh_rebuild);
+  } catch (const PhysicsError& e) {
+    throw PhysicsError(fmt::format("step {}, t = {:.6g} s: {}", counters_.steps, counters_.time,
+                                   e.what()));
   }
-  return dt;
 }
 
 // How far each face moves along its normal in the step, dt u*, as the flux moved the cells'

@@ -95,6 +95,9 @@ class Simulation {
   void note_what_the_problem_has();  // any_strength_, any_failure_, has_void_
   void rebuild_mesh();
   void build_mesh();
+  bool exchange_boundary_particles();
+  bool convect_mesh(double dt);
+  void rebuild_next_mesh(bool same_particles);
   void keep_level_n_velocities();
   void move_particles(double dt);
   void set_face_displacements(double dt);
