@@ -15,6 +15,8 @@ paper's figures (validation/paper_numbers_hv_impact.toml):
     plate's initial front face (x = 20 mm), the projectile's thickness in x (the extent of its
     particles within 1 mm of the axis, so that ejecta do not count), and the hole's width: the gap in y between the plate's material above and below
     the axis, among plate particles within 4 mm of the plate's initial position;
+  - the volumetric error of eq. (46): the largest at a free surface over the run, and at 1, 4
+    and 8 us the share of the materials' mass in cells above 1 % and 10 %, and the largest;
   - the void particles removed and added, the steps, the rebuilds and the meshes they built
     and their share of the wall time (from the run's log), the timestep (from history.csv);
 and draws, as the paper's Figs. 12 (aluminium) and 14 (steel), the pressure with 1 GPa
@@ -76,16 +78,16 @@ def snapshot_at(out, time, tolerance=None):
 
 def fields(path):
     with h5py.File(path, "r") as f:
-        found = {k: f["/fields/" + k][...] for k in ("x", "y", "pressure", "stress_xx", "material", "is_void")}
+        found = {k: f["/fields/" + k][...] for k in ("x", "y", "pressure", "stress_xx", "material", "is_void",
+                                                     "mass", "volume_error")}
         found["topology"] = f["/mesh/topology"][...]
         found["time"] = f.attrs["time"]
     return found
 
 
-def interface_cells(f):
-    """The material cells that share a Voronoi edge with a cell of another material (not void):
-    the cells on the projectile-plate interface."""
-    top, material, void = f["topology"], f["material"], f["is_void"]
+def neighbour_pairs(f):
+    """The pairs (a, b) of cells that share a Voronoi edge, as two index arrays."""
+    top = f["topology"]
     first_owner, pairs = {}, []
     k = cell = 0
     while k < len(top):  # XDMF mixed polygons: 3, vertex count, vertex ids
@@ -101,10 +103,80 @@ def interface_cells(f):
         k += 2 + count
         cell += 1
     if not pairs:
-        return np.zeros(0, dtype=int)
+        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
     a, b = np.array(pairs).T
+    return a, b
+
+
+def interface_cells(f):
+    """The material cells that share a Voronoi edge with a cell of another material (not void):
+    the cells on the projectile-plate interface."""
+    material, void = f["material"], f["is_void"]
+    a, b = neighbour_pairs(f)
     across = (void[a] == 0) & (void[b] == 0) & (material[a] != material[b])
     return np.unique(np.concatenate([a[across], b[across]]))
+
+
+def surface_cells(f):
+    """The material cells that share a Voronoi edge with a void cell: the free surfaces."""
+    void = f["is_void"]
+    a, b = neighbour_pairs(f)
+    across = void[a] != void[b]
+    return np.unique(np.where(void[a[across]] == 0, a[across], b[across]))
+
+
+def volume_error_figures(out, times_us=(1, 4, 8)):
+    """The volumetric error (eq. 46) of the material cells: the largest at a free surface over
+    the run (history.csv), and at each time reached, the share of the material's mass in cells
+    above 1 % and above 10 %, the surface cells above 1 %, and the largest with where it is."""
+    figures = {"times": []}
+    history = out / "history.csv"
+    if history.exists():
+        rows = list(csv.DictReader(open(history)))
+        if rows and "max_volume_error_surface" in rows[0]:
+            figures["surface_max_pct"] = 100 * max(float(r["max_volume_error_surface"]) for r in rows)
+    for t in times_us:
+        f = at_time(out, t * 1e-6)
+        if f is None:
+            continue
+        material = f["is_void"] == 0
+        error = np.abs(f["volume_error"])
+        mass = f["mass"]
+        surface = surface_cells(f)
+        worst = np.flatnonzero(material)[np.argmax(error[material])]
+        figures["times"].append({
+            "time_us": t,
+            "mass_above_1_pct": 100 * mass[material & (error > 0.01)].sum() / mass[material].sum(),
+            "mass_above_10_pct": 100 * mass[material & (error > 0.1)].sum() / mass[material].sum(),
+            "surface_cells": surface.size,
+            "surface_above_1": int((error[surface] > 0.01).sum()),
+            "largest_pct": 100 * error[worst],
+            "largest_at_mm": (f["x"][worst] * 1e3, f["y"][worst] * 1e3),
+            "largest_at_surface": bool(np.isin(worst, surface)),
+        })
+    return figures
+
+
+def volume_error_sentence(figures):
+    """One sentence on the volumetric error, for the report (the paper gives none for this
+    problem; its 'less than 1 %' is the shell's)."""
+    parts = []
+    if "surface_max_pct" in figures:
+        parts.append(f"the largest at a free surface over the run is {figures['surface_max_pct']:.0f} %")
+    for row in figures["times"]:
+        x, y = row["largest_at_mm"]
+        parts.append(f"at {row['time_us']:g} us {row['mass_above_1_pct']:.1f} % of the materials' mass is in cells "
+                     f"above 1 % ({row['mass_above_10_pct']:.1f} % above 10 %), {row['surface_above_1']:,} of the "
+                     f"{row['surface_cells']:,} surface cells are above 1 %, and the largest, {row['largest_pct']:.0f} %, "
+                     f"is {'at a free surface' if row['largest_at_surface'] else 'inside'} at ({x:.1f}, {y:.1f}) mm")
+    if not parts:
+        return ""
+    verdict = ""
+    if "surface_max_pct" in figures:
+        verdict = ("; within the aim of 1 % at the free surfaces" if figures["surface_max_pct"] < 1
+                   else "; above the aim of 1 % at the free surfaces")
+    return ("Volumetric error (eq. 46; the paper gives none for this problem, and its 'less than 1 %' "
+            f"is the shell's{verdict}): " + "; ".join(parts) + ".")
 
 
 def snapshots_between(out, start, end):
@@ -442,6 +514,9 @@ def print_case(case, out, ours, ref):
         print(text)
     for key, value in log_figures(out).items():
         print(f"  {key}: {value}")
+    volume_sentence = volume_error_sentence(volume_error_figures(out))
+    if volume_sentence:
+        print(f"  {volume_sentence}")
 
 
 def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_US, studies=None):
@@ -514,6 +589,9 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
             sentence += ("; " if close or far else "") + (f"not reached (the run ends at {ours['end_us']:.3g} us): "
                                                           + "; ".join(unreached))
         lines += [sentence + ".", ""]
+        volume_sentence = volume_error_sentence(volume_error_figures(out))
+        if volume_sentence:
+            lines += [volume_sentence, ""]
         if studies and studies.get(case):
             lines += study_section(case, studies[case], ref, setup["projectile_particles"] + setup["target_particles"])
         if case == "steel" and ours.get("core_where"):  # the paper's core is the steel projectile's

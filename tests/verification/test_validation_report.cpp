@@ -207,6 +207,10 @@ TEST(ValidationReport, HighVelocityScriptReportsAShortRunHonestly) {
   EXPECT_HAS(section, "| 1 | 7,014 | - | - |");
   EXPECT_HAS(section, "| paper | 7,005 | 18.6 | -15.9 |");
   EXPECT_HAS(section, "Against the paper: pressure at the projectile's centre, 1 us: ");
+  // The volumetric error: over the run from history.csv (the times of 1, 4 and 8 us are not
+  // reached).
+  EXPECT_HAS(section, "Volumetric error (eq. 46; the paper gives none for this problem");
+  EXPECT_HAS(section, "the largest at a free surface over the run is ");
   EXPECT_HAS(section, "](figures/fig12_al_pressure.png)");
   EXPECT_TRUE(is_png(dir / "hv" / "figures" / "fig12_al_pressure.png"));
   EXPECT_TRUE(is_png(dir / "hv" / "figures" / "fig12_al_material.png"));
