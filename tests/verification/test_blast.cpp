@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 
 #include "tessera/diagnostics/totals.hpp"
+#include "tessera/run/step_slowdown.hpp"
 #include "tessera/setup/deck.hpp"
 #include "tessera/solver/simulation.hpp"
 
@@ -161,14 +162,21 @@ TEST(BlastVerification, SedovShockRadiusIsotropyAndEnergy) {
 // "Particle motion").
 // Runs an example deck to its end time and checks that it got there with mass exact and total
 // energy to round-off; returns the simulation and its initial totals.
+// The step's slowdown warnings (run/step_slowdown.hpp) go into `slowdowns` when given.
 std::pair<Simulation, Totals> run_example_to_its_end(
-    const char* deck, const std::vector<std::string>& overrides = {}) {
+    const char* deck, const std::vector<std::string>& overrides = {},
+    std::vector<std::string>* slowdowns = nullptr) {
   const Problem problem =
       load_deck(std::filesystem::path(TESSERA_SOURCE_DIR) / "examples" / deck, overrides);
   const double end_time = problem.run.end_time;
   Simulation sim(problem.domain, problem.materials, problem.particles, problem.run);
   const Totals start = compute_totals(sim.particles());
-  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
+  StepSlowdownWatch watch;
+  while (sim.time() < end_time * (1.0 - 1e-12)) {
+    sim.step(end_time - sim.time());
+    if (const auto warning = watch.check(sim, problem.run); warning && slowdowns)
+      slowdowns->push_back(*warning);
+  }
   const Totals end = compute_totals(sim.particles());
   EXPECT_DOUBLE_EQ(sim.time(), end_time) << deck;
   EXPECT_EQ(end.mass, start.mass) << deck;
@@ -185,13 +193,25 @@ TEST(ExampleBlast, RunsToItsEndTimeConservingMassAndEnergy) {
   EXPECT_GT(densest_heavy_gas, 6.0);
 }
 
+// At 100:1 the cells below the blast are crushed against the bottom wall near t = 0.042 s
+// ("Particle motion" in docs/method.md): the step falls to 1 % of the run's largest, and the
+// slowdown warning names a crushed air cell within its own size of the wall y_min.
 TEST(ExampleBlast, AHundredToOneBlastRunsToItsEndTimeConservingMassAndEnergy) {
-  const auto [sim, start] = run_example_to_its_end("blast.toml", {"region[2].pressure=100.0"});
+  std::vector<std::string> slowdowns;
+  const auto [sim, start] =
+      run_example_to_its_end("blast.toml", {"region[2].pressure=100.0"}, &slowdowns);
   const Particles& p = sim.particles();
   double densest_heavy_gas = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.material[i] == 1) densest_heavy_gas = std::max(densest_heavy_gas, p.density[i]);
   EXPECT_GT(densest_heavy_gas, 6.0);
+  ASSERT_FALSE(slowdowns.empty()) << "the crushed cells' slowdown went unreported";
+  EXPECT_LE(slowdowns.size(), 5u) << "one warning per slowdown, not per step";
+  const std::string& first = slowdowns.front();
+  EXPECT_NE(first.find("of the run's largest"), std::string::npos) << first;
+  EXPECT_NE(first.find("(material 'air')"), std::string::npos) << first;
+  EXPECT_NE(first.find("from the wall y_min"), std::string::npos) << first;
+  EXPECT_NE(first.find("a crushed cell"), std::string::npos) << first;
 }
 
 // The `make demo` run (examples/demo.toml): a steel cylinder at 1.5 km/s into an aluminium

@@ -23,6 +23,12 @@ inline constexpr const char* side_name(Side s) {
   return "";
 }
 
+// A side of the box and a point's distance to it (negative outside the box).
+struct NearestSide {
+  Side side = Side::x_min;
+  double distance = INFINITY;
+};
+
 struct Domain {
   double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
   // Indexed by Side.
@@ -37,6 +43,19 @@ struct Domain {
   bool periodic_y() const { return kind(Side::y_min) == BoundaryKind::periodic; }
   bool contains(double x, double y) const {
     return x > x_min && x < x_max && y > y_min && y < y_max;
+  }
+  // The side nearest to (x, y) that is not periodic, and the distance to it.
+  NearestSide nearest_side(double x, double y) const {
+    NearestSide nearest;
+    for (const Side side : kSides) {
+      if (kind(side) == BoundaryKind::periodic) continue;
+      const double distance = side == Side::x_min   ? x - x_min
+                              : side == Side::x_max ? x_max - x
+                              : side == Side::y_min ? y - y_min
+                                                    : y_max - y;
+      if (distance < nearest.distance) nearest = {side, distance};
+    }
+    return nearest;
   }
   // The image of (x, y) in the box along the periodic axes: x in [x_min, x_max) when x is
   // periodic, and likewise y; a non-periodic coordinate is returned as it is.

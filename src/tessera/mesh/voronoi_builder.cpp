@@ -147,32 +147,13 @@ constexpr const char* kSqueezedOntoWall =
     "\"Particle motion\", known limits); a square lattice next to a wall that a shock strikes "
     "square-on holds at any Mach number";
 
-// The side of the box nearest to (x, y) that is not periodic, and the distance to it (negative
-// outside the box).
-struct NearestSide {
-  Side side = Side::x_min;
-  double distance = std::numeric_limits<double>::infinity();
-};
-NearestSide nearest_side(const Domain& d, double x, double y) {
-  NearestSide nearest;
-  for (const Side side : kSides) {
-    if (d.kind(side) == BoundaryKind::periodic) continue;
-    const double distance = side == Side::x_min   ? x - d.x_min
-                            : side == Side::x_max ? d.x_max - x
-                            : side == Side::y_min ? y - d.y_min
-                                                  : d.y_max - y;
-    if (distance < nearest.distance) nearest = {side, distance};
-  }
-  return nearest;
-}
-
 // The first particle (by index, whatever the thread count) outside the domain is named.
 void check_inside(const Particles& p, const Domain& d) {
   const auto n = static_cast<long>(p.size());
   const long first_outside = first_index_where(n, [&](long i) { return !inside(d, p.x[i], p.y[i]); });
   if (first_outside == n) return;
   const auto i = static_cast<std::size_t>(first_outside);
-  const NearestSide nearest = nearest_side(d, p.x[i], p.y[i]);
+  const NearestSide nearest = d.nearest_side(p.x[i], p.y[i]);
   const bool on_wall = nearest.distance == 0.0;
   throw PhysicsError(fmt::format(
       "{} {} (material index {}) at ({:.6g}, {:.6g}) m, moving at ({:.6g}, {:.6g}) m/s, "
@@ -286,7 +267,7 @@ bool Builder::attempt(double band) {
     // A particle a millionth of the spacing from a wall: its faces with its own images are
     // round-off, and it is the cause.
     for (std::size_t c = 0; c < mesh_->n_cells && where.empty(); ++c) {
-      const NearestSide nearest = nearest_side(*domain_, points_->x[c], points_->y[c]);
+      const NearestSide nearest = domain_->nearest_side(points_->x[c], points_->y[c]);
       if (nearest.distance >= 0.0 && nearest.distance <= 1e-6 * spacing_)
         where = fmt::format(": {} {} (material index {}) at ({:.6g}, {:.6g}) m is {:.3g} of the "
                             "spacing from the wall {}: {}",

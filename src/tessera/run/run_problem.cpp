@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <system_error>
@@ -19,6 +20,7 @@
 #include "tessera/io/history_columns.hpp"
 #include "tessera/io/progress_report.hpp"
 #include "tessera/run/run_outputs.hpp"
+#include "tessera/run/step_slowdown.hpp"
 #include "tessera/run/stop_signal.hpp"
 #include "tessera/solver/simulation.hpp"
 
@@ -183,6 +185,7 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
       progress_stream << "tessera: warning: " << warning << '\n';
   int stop_signal = 0;
   const StopSignalHandler stop;
+  StepSlowdownWatch slowdown;
   while (sim.time() < end_time - tolerance) {
     try {
       step_or_save_failure(sim, problem.run, outputs, report);
@@ -191,6 +194,10 @@ RunSummary run_problem(const Problem& problem, const fs::path& output_directory,
       RunSummary summary = summarize(sim, outputs.progress(), first_step);
       summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
       throw RunFailed(e.what(), summary);
+    }
+    if (const std::optional<std::string> warning = slowdown.check(sim, problem.run)) {
+      report.finish();
+      progress_stream << "tessera: warning: " << *warning << '\n';
     }
     const bool at_end = sim.time() >= end_time - tolerance;
     outputs.write_due(sim, at_end);

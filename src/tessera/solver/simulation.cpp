@@ -142,6 +142,7 @@ double Simulation::stable_timestep() {
   limiting_is_void_ = particles_.is_void[stable.cell] != 0;
   const double dt = stable.dt;
   largest_stable_dt_ = std::max(largest_stable_dt_, dt);
+  last_stable_dt_ = dt;
   if (dt < run_.dt_collapse * largest_stable_dt_)
     throw PhysicsError(fmt::format(
         "step {}, t = {:.6g} s: the stable timestep collapsed to {:.6g} s, {:.3g} of the run's "
@@ -186,9 +187,16 @@ std::string Simulation::describe_step_limit() const {
       terms.size, terms.signal_speed, terms.approach_speed);
   if (terms.approach_speed > terms.signal_speed)
     speeds += ": the approach, not the waves, sets the step";
-  return fmt::format("{} {} (material '{}') at ({:.6g}, {:.6g}) m: {}, {}", kind, i,
+  // Pressed against a side: nearer to it than its own size sqrt(m / rho).
+  std::string against;
+  const NearestSide nearest = domain_.nearest_side(particles_.x[i], particles_.y[i]);
+  if (nearest.distance < std::sqrt(particles_.volume(i)))
+    against = fmt::format(", {:.3g} m from the {} {}", nearest.distance,
+                          domain_.kind(nearest.side) == BoundaryKind::wall ? "wall" : "side",
+                          side_name(nearest.side));
+  return fmt::format("{} {} (material '{}') at ({:.6g}, {:.6g}) m{}: {}, {}", kind, i,
                      materials_[particles_.material[i]].name, particles_.x[i], particles_.y[i],
-                     shape, speeds);
+                     against, shape, speeds);
 }
 
 std::string Simulation::step_limiting_material() const {

@@ -66,6 +66,10 @@ class Simulation {
   // Plastic work done since the start [J per metre of depth]; it is part of the internal energy.
   double plastic_work() const { return counters_.plastic_work; }
   double last_dt() const { return counters_.last_dt; }
+  // The CFL step of the last step (before any cap) and the largest of the run so far (since
+  // the restart, after one).
+  double last_stable_dt() const { return last_stable_dt_; }
+  double largest_stable_dt() const { return largest_stable_dt_; }
   // Void particles removed and added since the start (solver/void_population.hpp).
   long void_removed() const { return counters_.void_removed; }
   long void_added() const { return counters_.void_added; }
@@ -133,6 +137,7 @@ class Simulation {
   int limiting_material_ = -1;        // its material (-1 before the first step)
   bool limiting_is_void_ = false;
   double largest_stable_dt_ = 0.0;    // the largest CFL step so far (run.dt_collapse)
+  double last_stable_dt_ = 0.0;       // the CFL step of the last step
   SimulationCounters counters_;  // the clock, the step and void counts, the boundary flow
   StepTimings timings_;
 };
