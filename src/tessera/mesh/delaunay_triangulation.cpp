@@ -9,12 +9,15 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "tessera/core/error.hpp"
+#include "tessera/core/gather_in_order.hpp"
 
 namespace tessera {
 
@@ -119,7 +122,7 @@ struct TriangulationState {
   std::vector<VertexHandle> handle;
   std::vector<FaceHandle> triangles;  // the finite triangles, in the order of out's arrays
   std::vector<FaceHandle> found;             // CGAL's finite faces in its own order
-  std::vector<int> triangle_key, key_start;  // numbering the triangles by their lowest point
+  std::vector<int> triangle_key, key_start;  // numbering the triangles by their lowest point (then each one's number)
   bool same_faces = false;  // the last repair left the finite faces as they were (only flips)
   std::vector<double> last_x, last_y, last_w;  // the points' positions and weights
   bool valid = false;
@@ -135,8 +138,24 @@ struct TriangulationState {
   std::vector<VertexHandle> leaving;
   std::vector<int> arriving;
   std::vector<std::uint8_t> flip_edge;
-  std::vector<std::pair<FaceHandle, int>> to_test;
-  std::vector<int> flipped;  // triangles changed by the flips (repeats allowed)
+  using Edge = std::pair<FaceHandle, int>;  // the edge of a triangle opposite its corner i
+  std::vector<Edge> to_test, next_test;      // edges to test, this round and next
+  std::vector<std::uint8_t> test_outcome;  // per edge tested: kDelaunay, kToFlip or kFlipped
+  std::vector<FaceHandle> test_across;     // per edge to flip: the triangle across it
+  std::vector<int> test_quad;              // 4 per edge to flip: its corners' claim slots
+  std::vector<std::uint64_t> corner_claim;  // per point (frame points first): the lowest rank claiming it
+  static constexpr std::uint8_t kDelaunay = 0, kToFlip = 1, kFlipped = 2;
+  static constexpr std::uint64_t kUnclaimed = std::numeric_limits<std::uint64_t>::max();
+  // The rank of list position k: a scrambled 32-bit key above, k below (unique).
+  static std::uint64_t claim_rank(long k) {
+    auto h = static_cast<std::uint32_t>(k);
+    h = (h ^ (h >> 16)) * 0x45d9f3bU;  // a 32-bit integer mix (a bijection)
+    h = (h ^ (h >> 16)) * 0x45d9f3bU;
+    h ^= h >> 16;
+    return (static_cast<std::uint64_t>(h) << 32) | static_cast<std::uint32_t>(k);
+  }
+  std::vector<int> flipped, round_flipped;  // triangles changed by the flips (repeats and -1 allowed)
+  std::vector<long> share_start;            // gather_in_order's scratch
 
   void build_fresh(const PointPositions& points, const double frame_box[4]);
   bool repair(const PointPositions& points, std::span<const long> new_real_ids,
@@ -260,9 +279,13 @@ bool TriangulationState<Kind>::repair(const PointPositions& points,
   for (long i = 0; i < n_points; ++i) {
     if (new_handle[i] == VertexHandle()) continue;
     if (!held[i]) new_handle[i]->set_point(Kind::point(points.x[i], points.y[i], points.weight[i]));
-    new_handle[i]->info() = static_cast<int>(i);
   }
+  // The flips name each point by its index in the last triangulation (every point of which,
+  // the leaving ones too, is still in CGAL's); the new indices come after.
   if (!restore_delaunay(last)) return false;
+#pragma omp parallel for schedule(guided)
+  for (long i = 0; i < n_points; ++i)
+    if (new_handle[i] != VertexHandle()) new_handle[i]->info() = static_cast<int>(i);
   // Flips change faces in place: with no point removed or inserted the finite faces are the
   // same objects as before, in the same order (copy_out keeps their numbers).
   same_faces = leaving.empty() && arriving.empty() && n_held == 0;
@@ -306,7 +329,7 @@ void TriangulationState<Kind>::throw_if_hidden() const {
 // Lawson's flips: an edge whose opposite point lies inside the circumcircle of the triangle
 // across it is flipped, and the edges around the two new triangles are tested again, until
 // none is left (the same in-circle test, with its perturbation of co-circular points, as
-// CGAL's insertion). The edges are first tested in threads; the flips are serial.
+// CGAL's insertion). The edges are first tested in threads, then flipped in rounds in threads.
 template <class Kind>
 bool TriangulationState<Kind>::restore_delaunay(const TriangleArrays& last) {
   const auto n_triangles = static_cast<long>(triangles.size());
@@ -330,38 +353,103 @@ bool TriangulationState<Kind>::restore_delaunay(const TriangleArrays& last) {
         flip_edge[3 * t + j] = 1;
     }
   }
-  to_test.clear();
   flipped.clear();
-  for (long e = 0; e < 3 * n_triangles; ++e) {
-    if (!flip_edge[e]) continue;
-    const FaceHandle f = triangles[e / 3];
-    const FaceHandle g = triangles[last.neighbour[e]];
-    to_test.emplace_back(f, f->index(g));
-  }
+  gather_in_order(
+      3 * n_triangles, to_test, share_start, [&](long e) { return flip_edge[e] ? 1L : 0L; },
+      [&](long e, Edge* at) {
+        const FaceHandle f = triangles[e / 3];
+        *at = Edge(f, f->index(triangles[last.neighbour[e]]));
+      });
+  // Rounds of flips in threads. Each round tests every edge on the list (reading only); an
+  // edge to flip claims the four corners of its quadrilateral, the lowest rank winning each
+  // corner, and the edges that won all four are flipped together: their quadrilaterals share
+  // no point, so no triangle or point is touched by two flips (CGAL's flip changes the two
+  // triangles, the links of their two outer neighbours and the two shared corners' faces).
+  // The edges around each flip and the edges that lost are tested in the next round. The
+  // ranks are the list positions scrambled (Luby's rule: along a chain of neighbouring edges
+  // to flip, as a compressed lattice makes, ranks in list order would let one edge win per
+  // round; scrambled, a round flips a fixed share of any chain). The lowest-ranked edge always
+  // wins, so every round flips; the rounds and what each flips depend on the list alone, not
+  // on the thread count.
+  corner_claim.assign(handle.size() + kFramePoints, kUnclaimed);
+  const auto claim_slot = [](const VertexHandle& v) { return v->info() + kFramePoints; };
   while (!to_test.empty()) {
-    const auto [f, i] = to_test.back();
-    to_test.pop_back();
-    const FaceHandle g = f->neighbor(i);
-    if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
-    if (!Kind::in_conflict(dt, g, f->vertex(i)->point())) continue;
-    // A flip needs a strictly convex quadrilateral (always so in a valid triangulation).
-    const BarePoint& p = Kind::bare(f->vertex(i)->point());
-    const BarePoint& q = Kind::bare(dt.mirror_vertex(f, i)->point());
-    if (CGAL::orientation(p, Kind::bare(f->vertex(Delaunay::cw(i))->point()), q) != CGAL::RIGHT_TURN ||
-        CGAL::orientation(p, Kind::bare(f->vertex(Delaunay::ccw(i))->point()), q) != CGAL::LEFT_TURN)
-      return false;
-    dt.flip(f, i);
-    for (int j = 0; j < 3; ++j) {
-      to_test.emplace_back(f, j);
-      to_test.emplace_back(g, j);
+    const auto n_tests = static_cast<long>(to_test.size());
+    test_outcome.assign(n_tests, kDelaunay);
+    test_across.resize(n_tests);
+    test_quad.resize(4 * n_tests);
+    bool well_posed = true;
+#pragma omp parallel for schedule(guided) reduction(&& : well_posed)
+    for (long k = 0; k < n_tests; ++k) {
+      const auto [f, i] = to_test[k];
+      const FaceHandle g = f->neighbor(i);
+      if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
+      if (!Kind::in_conflict(dt, g, f->vertex(i)->point())) continue;
+      // A flip needs a strictly convex quadrilateral (always so in a valid triangulation).
+      const VertexHandle across = dt.mirror_vertex(f, i);
+      const BarePoint& p = Kind::bare(f->vertex(i)->point());
+      const BarePoint& q = Kind::bare(across->point());
+      if (CGAL::orientation(p, Kind::bare(f->vertex(Delaunay::cw(i))->point()), q) != CGAL::RIGHT_TURN ||
+          CGAL::orientation(p, Kind::bare(f->vertex(Delaunay::ccw(i))->point()), q) != CGAL::LEFT_TURN) {
+        well_posed = false;
+        continue;
+      }
+      test_outcome[k] = kToFlip;
+      test_across[k] = g;
+      const VertexHandle quad[4] = {f->vertex(0), f->vertex(1), f->vertex(2), across};
+      const std::uint64_t rank = claim_rank(k);
+      for (int j = 0; j < 4; ++j) {
+        const int slot = claim_slot(quad[j]);
+        test_quad[4 * k + j] = slot;
+        std::atomic_ref<std::uint64_t> claim(corner_claim[slot]);
+        std::uint64_t held_by = claim.load(std::memory_order_relaxed);
+        while (rank < held_by && !claim.compare_exchange_weak(held_by, rank, std::memory_order_relaxed)) {
+        }
+      }
     }
-    // The two triangles and their neighbours (whose links to them changed) change in the flat
-    // arrays; every other triangle keeps its corners and neighbours.
-    for (const FaceHandle h : {f, g}) {
-      flipped.push_back(h->info());
-      for (int j = 0; j < 3; ++j)
-        if (!dt.is_infinite(h->neighbor(j))) flipped.push_back(h->neighbor(j)->info());
+    if (!well_posed) return false;
+#pragma omp parallel for schedule(guided)
+    for (long k = 0; k < n_tests; ++k) {
+      if (test_outcome[k] != kToFlip) continue;
+      bool won = true;
+      const std::uint64_t rank = claim_rank(k);
+      for (int j = 0; j < 4; ++j) won = won && corner_claim[test_quad[4 * k + j]] == rank;
+      if (won) test_outcome[k] = kFlipped;
     }
+#pragma omp parallel for schedule(guided)
+    for (long k = 0; k < n_tests; ++k) {
+      if (test_outcome[k] == kFlipped) dt.flip(to_test[k].first, to_test[k].second);
+      if (test_outcome[k] == kDelaunay) continue;
+      for (int j = 0; j < 4; ++j)
+        std::atomic_ref<std::uint64_t>(corner_claim[test_quad[4 * k + j]]).store(kUnclaimed, std::memory_order_relaxed);
+    }
+    // Next: each edge that lost a corner, and the edges of the two triangles of each flip.
+    gather_in_order(
+        n_tests, next_test, share_start,
+        [&](long k) { return test_outcome[k] == kToFlip ? 1L : test_outcome[k] == kFlipped ? 6L : 0L; },
+        [&](long k, Edge* at) {
+          if (test_outcome[k] == kToFlip) {
+            *at = to_test[k];
+            return;
+          }
+          for (int j = 0; j < 3; ++j) {
+            at[j] = Edge(to_test[k].first, j);
+            at[3 + j] = Edge(test_across[k], j);
+          }
+        });
+    // The two triangles of each flip and their neighbours (whose links to them changed) change
+    // in the flat arrays (-1: beyond the frame); every other triangle keeps its corners and
+    // neighbours.
+    gather_in_order(
+        n_tests, round_flipped, share_start, [&](long k) { return test_outcome[k] == kFlipped ? 8L : 0L; },
+        [&](long k, int* at) {
+          for (const FaceHandle h : {to_test[k].first, test_across[k]}) {
+            *at++ = h->info();
+            for (int j = 0; j < 3; ++j) *at++ = dt.is_infinite(h->neighbor(j)) ? -1 : h->neighbor(j)->info();
+          }
+        });
+    flipped.insert(flipped.end(), round_flipped.begin(), round_flipped.end());
+    to_test.swap(next_test);
   }
   return true;
 }
@@ -445,7 +533,8 @@ template <class Kind>
 void TriangulationState<Kind>::copy_out(const PointPositions& points, TriangleArrays& out) {
   const std::size_t n_points = points.x.size();
   if (same_faces) {
-    for (const int t : flipped) copy_triangle(t, out);
+    for (const int t : flipped)
+      if (t >= 0) copy_triangle(t, out);
   } else {
     // Numbered by their lowest point (a counting sort; frame points count as the highest), so
     // the triangles around consecutive particles are near each other in memory.
@@ -467,9 +556,15 @@ void TriangulationState<Kind>::copy_out(const PointPositions& points, TriangleAr
     for (long t = 0; t < n_found; ++t) ++key_start[triangle_key[t] + 1];
     for (int k = 0; k < n_keys; ++k) key_start[k + 1] += key_start[k];
     triangles.resize(n_found);
-    for (long t = 0; t < n_found; ++t) triangles[key_start[triangle_key[t]]++] = found[t];
-#pragma omp parallel for schedule(guided)
-    for (long t = 0; t < n_found; ++t) triangles[t]->info() = static_cast<int>(t);
+    for (long t = 0; t < n_found; ++t) {
+      const int number = key_start[triangle_key[t]]++;
+      triangles[number] = found[t];
+      triangle_key[t] = number;
+    }
+    // Each face takes its number in CGAL's order (its memory's): no two threads write into
+    // one cache line but at the ends of their shares.
+#pragma omp parallel for schedule(static)
+    for (long t = 0; t < n_found; ++t) found[t]->info() = triangle_key[t];
     out.corner.resize(3 * n_found);
     out.neighbour.resize(3 * n_found);
 #pragma omp parallel for schedule(guided)

@@ -584,7 +584,10 @@ void Builder::fill_vertices() {
 bool Builder::cells_inside_box(double band) const {
   const double tol = kWallSnapFraction * spacing_;
   const bool any_periodic = domain_->periodic_x() || domain_->periodic_y();
-  for (std::size_t v = 0; v < mesh_->n_vertices(); ++v) {
+  const auto n_vertices = static_cast<long>(mesh_->n_vertices());
+  bool all_inside = true;
+#pragma omp parallel for schedule(static) reduction(&& : all_inside)
+  for (long v = 0; v < n_vertices; ++v) {
     const double x = mesh_->vertex_x[v], y = mesh_->vertex_y[v];
     const int p = mesh_->vertex_point[3 * v];
     const double radius = any_periodic ? std::hypot(x - points_->x[p], y - points_->y[p]) : 0.0;
@@ -594,9 +597,9 @@ bool Builder::cells_inside_box(double band) const {
     const bool y_ok = domain_->periodic_y()
                           ? y - radius > domain_->y_min - band && y + radius < domain_->y_max + band
                           : y >= domain_->y_min - tol && y <= domain_->y_max + tol;
-    if (!x_ok || !y_ok) return false;
+    all_inside = all_inside && x_ok && y_ok;
   }
-  return true;
+  return all_inside;
 }
 
 }  // namespace
