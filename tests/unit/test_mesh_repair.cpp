@@ -4,6 +4,7 @@
 // co-circular lattices, periodic seams, particles added and removed), and a new set of particles
 // is built afresh.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -120,6 +121,23 @@ TEST(MeshRepair, ExactSquareLatticeCompressedAlongAnAxisGivesTheFreshMesh) {
                    if (p.x[i] > 0.6) p.x[i] = 0.6 + (p.x[i] - 0.6) * (1.0 - 0.02 * (round + 1));
                },
                true);
+}
+
+TEST(MeshRepair, ChainsOfFlipsInThreadsGiveTheFreshMesh) {
+  // A square lattice sheared by a wave: nearly every square's two diagonals trade places, in
+  // chains of neighbouring edges, which the repair flips in rounds in threads (docs/method.md,
+  // "Mesh rebuilds"); on one, two and three threads the mesh must be the fresh build's.
+  const Particles square = jittered_lattice(kBox, 50, 40, 0.0, 0);
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    check_repair(square, kBox,
+                 [](Particles& p, int round) {
+                   for (std::size_t i = 0; i < p.size(); ++i)
+                     p.x[i] += 0.0004 * (round % 2 == 0 ? 1.0 : -2.0) * std::sin(9.0 * p.y[i]);
+                 },
+                 true, 4);
+  }
+  omp_set_num_threads(1);
 }
 
 TEST(MeshRepair, TrianglesTurnedOverByTheMotionAreHandledOneByOne) {
