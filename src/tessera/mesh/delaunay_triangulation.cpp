@@ -18,6 +18,7 @@
 
 #include "tessera/core/error.hpp"
 #include "tessera/core/gather_in_order.hpp"
+#include "tessera/core/sort_into_rows.hpp"
 
 namespace tessera {
 
@@ -122,7 +123,8 @@ struct TriangulationState {
   std::vector<VertexHandle> handle;
   std::vector<FaceHandle> triangles;  // the finite triangles, in the order of out's arrays
   std::vector<FaceHandle> found;             // CGAL's finite faces in its own order
-  std::vector<int> triangle_key, key_start;  // numbering the triangles by their lowest point (then each one's number)
+  std::vector<int> triangle_key;  // per found triangle: its lowest point, then its number
+  std::vector<int> key_start, found_order, sort_counts;  // numbering them by their lowest point
   bool same_faces = false;  // the last repair left the finite faces as they were (only flips)
   std::vector<double> last_x, last_y, last_w;  // the points' positions and weights
   bool valid = false;
@@ -525,7 +527,7 @@ void TriangulationState<Kind>::copy_triangle(long t, TriangleArrays& out) const 
 }
 
 // CGAL's finite triangles are numbered (collected in one serial pass, sorted by a counting
-// sort whose keys and renumbering run in threads) and copied into flat arrays in threads
+// sort in threads) and copied into flat arrays in threads
 // (reading the triangulation only). After a repair that only flipped edges the triangles keep
 // their numbers, and only the flipped ones and their neighbours are copied again. The
 // circumcentres are computed from the flat arrays.
@@ -552,14 +554,14 @@ void TriangulationState<Kind>::copy_out(const PointPositions& points, TriangleAr
       }
       triangle_key[t] = key;
     }
-    key_start.assign(n_keys + 1, 0);
-    for (long t = 0; t < n_found; ++t) ++key_start[triangle_key[t] + 1];
-    for (int k = 0; k < n_keys; ++k) key_start[k + 1] += key_start[k];
+    sort_into_rows(n_keys, n_found, [&](long t) { return triangle_key[t]; }, key_start, found_order,
+                   sort_counts);
     triangles.resize(n_found);
-    for (long t = 0; t < n_found; ++t) {
-      const int number = key_start[triangle_key[t]]++;
+#pragma omp parallel for schedule(static)
+    for (long number = 0; number < n_found; ++number) {
+      const int t = found_order[number];
       triangles[number] = found[t];
-      triangle_key[t] = number;
+      triangle_key[t] = static_cast<int>(number);
     }
     // Each face takes its number in CGAL's order (its memory's): no two threads write into
     // one cache line but at the ends of their shares.

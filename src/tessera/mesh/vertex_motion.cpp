@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tessera/core/gather_in_order.hpp"
+#include "tessera/core/sort_into_rows.hpp"
+
 namespace tessera {
 
 namespace {
@@ -19,36 +22,36 @@ constexpr int kSweeps = 2;
 // Vertices joined by a sliver face at the build are one vertex of nearly co-circular points:
 // each is named by the lowest vertex of its cluster (union by the lowest index).
 void VertexMotion::mesh_built(const PointPositions& points, Mesh& mesh) {
-  const std::size_t n_vertices = mesh.n_vertices(), n_faces = mesh.n_faces();
+  const auto n_vertices = static_cast<long>(mesh.n_vertices());
+  const auto n_faces = static_cast<long>(mesh.n_faces());
   std::vector<int>& root = mesh.vertex_cluster;
   root.resize(n_vertices);
-  for (std::size_t v = 0; v < n_vertices; ++v) root[v] = static_cast<int>(v);
+#pragma omp parallel for schedule(static)
+  for (long v = 0; v < n_vertices; ++v) root[v] = static_cast<int>(v);
+  // The slivers are found in threads; they are few, and joined serially (the clusters do not
+  // depend on the order: each is named by its lowest vertex).
+  const auto is_sliver = [&](long f) {
+    const int l = mesh.face_left[f], r = mesh.face_right[f];
+    const double dx = points.x[r] - points.x[l], dy = points.y[r] - points.y[l];
+    return mesh.face_length[f] * mesh.face_length[f] < kSliver * kSliver * (dx * dx + dy * dy);
+  };
+  gather_in_order(
+      n_faces, slivers_, share_start_, [&](long f) { return is_sliver(f) ? 1L : 0L; },
+      [](long f, int* at) { *at = static_cast<int>(f); });
   const auto find = [&](int v) {
     while (root[v] != v) v = root[v] = root[root[v]];
     return v;
   };
-  for (std::size_t f = 0; f < n_faces; ++f) {
-    const int l = mesh.face_left[f], r = mesh.face_right[f];
-    const double dx = points.x[r] - points.x[l], dy = points.y[r] - points.y[l];
-    if (mesh.face_length[f] * mesh.face_length[f] >= kSliver * kSliver * (dx * dx + dy * dy)) continue;
+  for (const int f : slivers_) {
     const int a = find(mesh.face_vertex_a[f]), b = find(mesh.face_vertex_b[f]);
     if (a != b) root[std::max(a, b)] = std::min(a, b);
   }
-  for (std::size_t v = 0; v < n_vertices; ++v) root[v] = find(static_cast<int>(v));
+  // Only a sliver's vertices can belong to a cluster of more than one.
+  for (const int f : slivers_) {
+    root[mesh.face_vertex_a[f]] = find(mesh.face_vertex_a[f]);
+    root[mesh.face_vertex_b[f]] = find(mesh.face_vertex_b[f]);
+  }
   faces_known_ = false;
-}
-
-// Compressed rows of `entries` items, item e in row row_of(e), each row ascending (a counting
-// sort).
-template <class RowOf>
-void compressed_rows(std::size_t n_rows, long entries, RowOf row_of, std::vector<int>& offset,
-                     std::vector<int>& items, std::vector<int>& next) {
-  offset.assign(n_rows + 1, 0);
-  for (long e = 0; e < entries; ++e) ++offset[row_of(e) + 1];
-  for (std::size_t r = 0; r < n_rows; ++r) offset[r + 1] += offset[r];
-  items.resize(static_cast<std::size_t>(offset[n_rows]));
-  next.assign(offset.begin(), offset.end() - 1);
-  for (long e = 0; e < entries; ++e) items[next[row_of(e)]++] = static_cast<int>(e);
 }
 
 // Each vertex's faces and each cluster's vertices, as compressed rows in ascending order, from
@@ -57,15 +60,15 @@ void VertexMotion::find_vertex_faces(const Mesh& mesh) {
   const std::size_t n_vertices = mesh.n_vertices();
   const auto n_faces = static_cast<long>(mesh.n_faces());
   // Entry 2f is face f at its vertex a, 2f + 1 at its vertex b.
-  compressed_rows(
-      n_vertices, 2 * n_faces,
+  sort_into_rows(
+      static_cast<long>(n_vertices), 2 * n_faces,
       [&](long e) { return (e & 1) ? mesh.face_vertex_b[e >> 1] : mesh.face_vertex_a[e >> 1]; },
       vertex_face_offset_, vertex_faces_, next_);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < vertex_faces_.size(); ++k) vertex_faces_[k] >>= 1;
   // Clusters: rows by their lowest vertex, empty for a vertex that is not one.
-  compressed_rows(
-      n_vertices, static_cast<long>(n_vertices), [&](long v) { return mesh.vertex_cluster[v]; },
+  sort_into_rows(
+      static_cast<long>(n_vertices), static_cast<long>(n_vertices), [&](long v) { return mesh.vertex_cluster[v]; },
       cluster_start_, cluster_members_, next_);
   // Each cluster's faces, its vertices' rows one after the other (a face joining two of its
   // vertices comes twice), and which ways a wall leaves it free to move.

@@ -44,6 +44,8 @@ class VertexMotion {
   std::vector<int> cluster_face_offset_, cluster_faces_; // compressed rows: each cluster's faces
   std::vector<std::uint8_t> cluster_slides_;            // per cluster: free along x (1), y (2)
   std::vector<int> next_;                               // filling the rows
+  std::vector<int> slivers_;                            // the faces that are slivers at the build
+  std::vector<long> share_start_;                       // gather_in_order's scratch
   std::vector<double> affine_x_, affine_y_;             // per vertex: its affine position
   std::vector<double> affine_step_x_, affine_step_y_;   // and its affine displacement
   std::vector<double> shortfall_;                       // per face: r_f
