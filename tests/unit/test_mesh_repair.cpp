@@ -26,6 +26,7 @@ void expect_identical(const Mesh& a, const PointPositions& pa, const Mesh& b, co
   EXPECT_EQ(a.ghost_boundary, b.ghost_boundary);
   EXPECT_EQ(a.cell_face_offset, b.cell_face_offset);
   EXPECT_EQ(a.cell_faces, b.cell_faces);
+  EXPECT_EQ(a.cell_touches_ghost, b.cell_touches_ghost);
   EXPECT_EQ(a.face_left, b.face_left);
   EXPECT_EQ(a.face_right, b.face_right);
   EXPECT_EQ(a.face_vertex_a, b.face_vertex_a);

@@ -199,6 +199,7 @@ Checkpoint read_file(hid_t file) {
     s.mesh.*member = read_vector<std::uint8_t>(file, fmt::format("/mesh/{}", name));
   s.mesh.vertex_constraint =
       constraints_from_codes(read_vector<std::uint8_t>(file, "/mesh/vertex_constraint"));
+  mark_cells_touching_ghosts(s.mesh);
   s.points.x = read_vector<double>(file, "/points/x", s.mesh.n_points());
   s.points.y = read_vector<double>(file, "/points/y", s.mesh.n_points());
 

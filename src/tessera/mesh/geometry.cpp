@@ -42,6 +42,18 @@ double cell_size(const Mesh& mesh, std::size_t c) {
   return 2.0 * mesh.cell_area[c] / perimeter;
 }
 
+void mark_cells_touching_ghosts(Mesh& mesh) {
+  const auto n = static_cast<long>(mesh.n_cells);
+  mesh.cell_touches_ghost.resize(mesh.n_cells);
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    bool touches = false;
+    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k)
+      touches = touches || mesh.is_ghost_face(static_cast<std::size_t>(mesh.cell_faces[k]));
+    mesh.cell_touches_ghost[c] = touches ? 1 : 0;
+  }
+}
+
 bool compute_face_and_cell_geometry(const PointPositions& points, Mesh& mesh,
                                     std::span<const std::uint8_t> may_tangle) {
   const auto tangle_allowed = [&](int c) {

@@ -26,6 +26,9 @@ void update_point_weights(const Particles& particles, const Mesh& mesh, PointPos
 // square and hexagonal lattices, small on slivers).
 double cell_size(const Mesh& mesh, std::size_t c);
 
+// Mesh::cell_touches_ghost from the cells' faces (after a build, or a mesh read back).
+void mark_cells_touching_ghosts(Mesh& mesh);
+
 // Face lengths, normals, midpoints and cell areas from the current vertex positions.
 // Returns false when the mesh has tangled: a face whose normal no longer points from its left
 // point to its right point, or a cell of non-positive area. Cells flagged in may_tangle (one

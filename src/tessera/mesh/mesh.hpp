@@ -51,6 +51,9 @@ struct Mesh {
   // counter-clockwise order around the cell. The cell polygon's vertices, counter-clockwise,
   // are first_vertex(f, c) for f in that order.
   std::vector<int> cell_face_offset, cell_faces;
+  // Per cell: one of its faces is with a ghost (a wall, an outflow or a periodic image); the
+  // loops that look for boundary faces skip the other cells.
+  std::vector<std::uint8_t> cell_touches_ghost;
 
   // Voronoi vertices. Between rebuilds vertex v sits at sum_j vertex_weight[3v+j] * x(point
   // vertex_point[3v+j]) + vertex_offset: the circumcentre of its Delaunay triangle carried by

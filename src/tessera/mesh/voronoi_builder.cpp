@@ -535,6 +535,7 @@ void Builder::number_vertices_and_faces() {
       if (ring_role_[s] & kFace)
         mesh_->cell_faces[k++] = face_of_edge_[3 * ring_triangle_[s] + next_corner(ring_corner_[s])];
   }
+  mark_cells_touching_ghosts(*mesh_);
 }
 
 // Each Voronoi vertex: its triangle's circumcentre, snapped onto a wall it lies on, with its

@@ -34,7 +34,8 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
     velocity_y[c] = cell_v[c];
     // Which walls the cell touches (a corner image is not a wall face of its own).
     bool x_wall = false, y_wall = false;
-    for (int k = begin; k < end; ++k) {
+    const int last_ghost_face = mesh.cell_touches_ghost[c] ? end : begin;  // none to look at
+    for (int k = begin; k < last_ghost_face; ++k) {
       const int f = mesh.cell_faces[k];
       if (!mesh.is_wall_face(f)) continue;
       const std::size_t g = static_cast<std::size_t>(mesh.face_right[f]) - mesh.n_cells;

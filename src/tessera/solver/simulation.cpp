@@ -415,7 +415,9 @@ void Simulation::move_particles(double dt) {
     // distance from it, where their faces with their own images turn over. A kinematic void
     // particle keeps the same distance from an outflow side too (a material particle leaves
     // through one: solver/outflow_sides.hpp).
-    for (int k = mesh_.cell_face_offset[i]; k < mesh_.cell_face_offset[i + 1]; ++k) {
+    const int first = mesh_.cell_face_offset[i];
+    const int last_ghost_face = mesh_.cell_touches_ghost[i] ? mesh_.cell_face_offset[i + 1] : first;  // none to look at
+    for (int k = first; k < last_ghost_face; ++k) {
       const int f = mesh_.cell_faces[k];
       if (!(kinematic ? mesh_.is_boundary_face(f) : mesh_.is_wall_face(f))) continue;
       const double nx = mesh_.face_normal_x[f], ny = mesh_.face_normal_y[f];  // outward
