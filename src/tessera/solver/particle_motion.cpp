@@ -26,7 +26,9 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
   const auto n = static_cast<long>(mesh.n_cells);
   velocity_x.resize(n);
   velocity_y.resize(n);
-#pragma omp parallel for schedule(guided)
+  // The work is in the cells near walls and boundaries, which lie together in the index range:
+  // chunks on demand share it out (guided's first chunk, half the range, could take it all).
+#pragma omp parallel for schedule(dynamic, 1024)
   for (long c = 0; c < n; ++c) {
     const int ci = static_cast<int>(c);
     const int begin = mesh.cell_face_offset[c], end = mesh.cell_face_offset[c + 1];

@@ -387,7 +387,9 @@ void Simulation::keep_level_n_velocities() {
 void Simulation::move_particles(double dt) {
   const auto n = static_cast<long>(particles_.size());
   const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
-#pragma omp parallel for schedule(guided)
+  // A kinematic void particle's step costs more (its cell's size), and void and material lie
+  // together in the index range: chunks on demand share the work out.
+#pragma omp parallel for schedule(dynamic, 1024)
   for (long i = 0; i < n; ++i) {
     double dx, dy;
     const bool kinematic = kinematic_void && particles_.is_void[i];

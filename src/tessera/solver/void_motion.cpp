@@ -23,8 +23,9 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
   new_u_.resize(n);
   new_v_.resize(n);
   void_face_length_.resize(n);
-  // Per material cell, the length of its faces with void (its free surface).
-#pragma omp parallel for schedule(guided)
+  // Per material cell, the length of its faces with void (its free surface); the work is in
+  // the material cells, which lie together in the index range (chunks on demand, as below).
+#pragma omp parallel for schedule(dynamic, 1024)
   for (long c = 0; c < n; ++c) {
     double length = 0.0;
     if (!particles.is_void[c])
