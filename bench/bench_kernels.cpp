@@ -2,7 +2,8 @@
 // particle next to a bare CGAL Delaunay insertion of the same points, the hydro and the
 // deviatoric operators per particle-step, particle-steps per second of the Sod deck, the
 // low-velocity impact's step phase by phase, and whole runs: the Sod problem of the comparison
-// with RICH and the low-velocity impact to 3 us (these take a minute or two).
+// with RICH and the low-velocity impact to 3 us (these take a minute or two), and the
+// machine's own scaling from one thread to two.
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -266,6 +267,49 @@ void BM_PhaseScaling(benchmark::State& state) {
     state.counters[std::string("speedup_") + phase.name] = one.*phase.time / two.*phase.time;
 }
 BENCHMARK(BM_PhaseScaling)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The machine's own ceiling for BM_PhaseScaling, measured the same way (alternating blocks on
+// one thread and on two): a loop that streams three arrays of 16 M doubles from memory (a
+// triad, a = b + s c) and one that computes in registers. A phase that streams its arrays
+// cannot scale better than the first (on this project's machine about 1.5x, against 2.0x for
+// the second). Counters: speedup_stream, speedup_compute, and the stream's GB/s on two threads.
+void BM_MachineScaling(benchmark::State& state) {
+  constexpr long kStream = 1L << 24;
+  constexpr int kBlocks = 8;
+  std::vector<double> a(kStream, 0.0), b(kStream, 1.0), c(kStream, 2.0);
+  const int most_threads = omp_get_max_threads();
+  double stream_time[2] = {0.0, 0.0}, compute_time[2] = {0.0, 0.0}, sink = 0.0;
+  for (auto _ : state) {
+    for (int block = 0; block < 2 * kBlocks; ++block) {
+      const int slot = block % 2;
+      omp_set_num_threads(slot + 1);
+      double start = omp_get_wtime();
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < kStream; ++i) a[i] = b[i] + 1.5 * c[i];
+      stream_time[slot] += omp_get_wtime() - start;
+      start = omp_get_wtime();
+      double total = 0.0;
+#pragma omp parallel reduction(+ : total)
+      {
+        // The same work per thread on either count: the rate doubles if the cores do.
+        double x = 1.0 + omp_get_thread_num();
+        const long iterations = 20000000L / omp_get_num_threads();
+        for (long i = 0; i < iterations; ++i) x = x * 1.0000001 + 1e-9;
+        total += x;
+      }
+      compute_time[slot] += omp_get_wtime() - start;
+      sink += total + a[kStream / 2];
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+  omp_set_num_threads(most_threads);
+  state.counters["speedup_stream"] = stream_time[0] / stream_time[1];
+  state.counters["speedup_compute"] = compute_time[0] / compute_time[1];
+  state.counters["stream_GB_per_s_two_threads"] =
+      3.0 * 8.0 * static_cast<double>(kStream) * kBlocks * static_cast<double>(state.iterations()) /
+      stream_time[1] / 1e9;
+}
+BENCHMARK(BM_MachineScaling)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Steps a simulation to the end time of its deck; returns the particle-steps taken.
 long run_to_end(Simulation& sim, double end_time) {
