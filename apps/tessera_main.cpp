@@ -69,10 +69,13 @@ std::string phase_times(const RunSummary& s) {
       "      wall time by phase [s]: timestep {:.3g}, face classes and gradient weights {:.3g}, "
       "hydro {:.3g}, deviatoric {:.3g}, equation of state {:.3g}, motion {:.3g}, inflow and "
       "outflow {:.3g}, convected mesh {:.3g}, rebuilds {:.3g} ({} meshes built, {} afresh); "
-      "outputs and set-up {:.3g}\n",
+      "outputs and set-up {:.3g}\n"
+      "      rebuilds in this run: {} scheduled (run.mesh_rebuild_every), {} on a tangled "
+      "convected mesh, {} for crushed void, {} after particles came or went\n",
       t.timestep, t.coupling, t.hydro, t.deviatoric, t.thermodynamics, t.motion, t.boundaries,
       t.mesh_motion, t.mesh_rebuild, t.mesh_builds, t.fresh_triangulations,
-      std::max(0.0, s.wall_seconds - t.total()));
+      std::max(0.0, s.wall_seconds - t.total()), t.rebuilds_scheduled, t.rebuilds_tangled,
+      t.rebuilds_crushed_void, t.rebuilds_particles_changed);
 }
 
 // The run's summary: steps, rebuilds, wall time, particle-steps per second, the energy and mass

@@ -291,6 +291,12 @@ def log_figures(out):
     m = re.search(r"rebuilds ([\d.e+-]+) \((\d+) meshes built", text)
     if m:
         figures["rebuild_s"], figures["meshes_built"] = float(m.group(1)), int(m.group(2))
+    m = re.search(r"rebuilds in this run: (\d+) scheduled .*?, (\d+) on a tangled convected mesh, "
+                  r"(\d+) for crushed void, (\d+) after particles came or went", text)
+    if m:
+        for key, value in zip(("rebuilds_scheduled", "rebuilds_tangled", "rebuilds_crushed_void",
+                               "rebuilds_particles_changed"), m.groups()):
+            figures[key] = int(value)
     history = out / "history.csv"
     if history.exists():
         dt = np.array([float(r["dt"]) for r in csv.DictReader(open(history))])
@@ -546,6 +552,11 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
                 if log.get("wall_s"):
                     rebuilt += f"; {100 * log['rebuild_s'] / log['wall_s']:.0f} % of the wall time"
                 rebuilt += ")"
+            if "rebuilds_tangled" in log:
+                rebuilt += (f", called for by the schedule {log['rebuilds_scheduled']:,} times, a tangled "
+                            f"convected mesh {log['rebuilds_tangled']:,}, crushed void "
+                            f"{log['rebuilds_crushed_void']:,}, particles that came or went "
+                            f"{log['rebuilds_particles_changed']:,}")
             extra.append(rebuilt)
         if "dt_median_ns" in log:
             extra.append(f"timestep {log['dt_median_ns']:.2f} ns (median of the history rows; 1st percentile "

@@ -363,6 +363,17 @@ TEST(Cli, SummarySaysWhereTheWallTimeWent) {
   EXPECT_NEAR(sum, wall, 0.01 * wall + 0.05);  // each figure printed to 3 digits
   EXPECT_GE(std::stol(phases[10].str()), std::stol(done[1].str()));
   EXPECT_GE(std::stol(phases[10].str()), std::stol(phases[11].str()));
+  // What called for the rebuilds: the four causes add up to the run's rebuilds, less the first
+  // mesh (built before the first step, and counted among them).
+  std::smatch causes;
+  ASSERT_TRUE(std::regex_search(
+      r.out, causes,
+      std::regex(R"(rebuilds in this run: (\d+) scheduled \(run.mesh_rebuild_every\), (\d+) on a )"
+                 R"(tangled convected mesh, (\d+) for crushed void, (\d+) after particles came or went)")))
+      << r.out;
+  long rebuilds = 0;
+  for (int k = 1; k <= 4; ++k) rebuilds += std::stol(causes[k].str());
+  EXPECT_EQ(rebuilds + 1, std::stol(done[1].str()));
 }
 
 }  // namespace

@@ -262,11 +262,15 @@ double Simulation::step(double max_dt) {
   const bool particles_changed = exchange_boundary_particles();
   ++counters_.steps_since_rebuild;
   clock.lap(timings_.boundaries);
-  const bool rebuild = particles_changed ||
-                       counters_.steps_since_rebuild >= run_.mesh_rebuild_every ||
-                       !convect_mesh(dt);
+  const bool scheduled = counters_.steps_since_rebuild >= run_.mesh_rebuild_every;
+  bool tangled = false;
+  const bool rebuild = particles_changed || scheduled || !convect_mesh(dt, tangled);
   clock.lap(timings_.mesh_motion);
   if (rebuild) {
+    ++(particles_changed ? timings_.rebuilds_particles_changed
+       : scheduled       ? timings_.rebuilds_scheduled
+       : tangled         ? timings_.rebuilds_tangled
+                         : timings_.rebuilds_crushed_void);
     rebuild_next_mesh(!particles_changed);
     clock.lap(timings_.mesh_rebuild);
   }
@@ -292,19 +296,18 @@ bool Simulation::exchange_boundary_particles() {
 // The vertices convected to the particles' new positions, each face moved by its flux
 // (mesh/vertex_motion.hpp). False when the mesh must be rebuilt instead: a material face
 // turned over, or a void cell is being crushed (solver/void_population.hpp).
-bool Simulation::convect_mesh(double dt) {
+bool Simulation::convect_mesh(double dt, bool& tangled) {
   update_point_positions(particles_, mesh_, points_);
   // Kinematic void cells carry no fluxes: their faces with each other may invert between
   // rebuilds (mesh/geometry.hpp); the materials' faces may not.
   const bool kinematic_void = run_.void_control.motion == VoidMotion::kinematic;
   set_face_displacements(dt);
-  const bool untangled =
-      vertex_motion_.move(points_, face_displacement_,
-                          kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
-                                         : std::span<const std::uint8_t>(),
-                          mesh_);
-  return untangled && !(has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
-                                                                  run_.void_control, particles_));
+  tangled = !vertex_motion_.move(points_, face_displacement_,
+                                 kinematic_void ? std::span<const std::uint8_t>(particles_.is_void)
+                                                : std::span<const std::uint8_t>(),
+                                 mesh_);
+  return !tangled && !(has_void_ && void_population_.removal_due(mesh_, points_, *coordinates_,
+                                                                 run_.void_control, particles_));
 }
 
 // The mesh built afresh for the particles where they are, with the void population adjusted

@@ -100,7 +100,9 @@ class Simulation {
   void rebuild_mesh();
   void build_mesh();
   bool exchange_boundary_particles();
-  bool convect_mesh(double dt);
+  // Moves the mesh to the next level; false when it must be rebuilt instead (`tangled` says
+  // whether for a tangle or for crushed void).
+  bool convect_mesh(double dt, bool& tangled);
   void rebuild_next_mesh(bool same_particles);
   void keep_level_n_velocities();
   void move_particles(double dt);

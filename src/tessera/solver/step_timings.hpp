@@ -27,6 +27,11 @@ struct StepTimings {
   // The meshes built (a rebuild builds again when the void population changed) and how many of
   // those triangulated afresh instead of repairing the last triangulation.
   long mesh_builds = 0, fresh_triangulations = 0;
+  // What called for each rebuild of the steps: particles that came or went (inflow layers,
+  // outflow), the schedule (run.mesh_rebuild_every), a convected mesh that tangled, void
+  // crushed past its removal share.
+  long rebuilds_particles_changed = 0, rebuilds_scheduled = 0, rebuilds_tangled = 0,
+       rebuilds_crushed_void = 0;
   // The two operators' phases split into their parts.
   HydroTimings hydro_parts;
   DeviatoricTimings deviatoric_parts;
