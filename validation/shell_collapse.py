@@ -317,6 +317,12 @@ def measure_case(paper, case, out):
     # Table V's symmetry "at the end of the collapse": the snapshot nearest the stopping time.
     near = int(np.argmin(np.abs(times - t_stop))) if t_stop is not None else len(series) - 1
     result["symmetry"] = series[near]
+    # The free surfaces' volumetric error (eq. 46) at every history row: the paper's "less
+    # than 1 % throughout".
+    with open(out / "history.csv") as f:
+        surface = [abs(float(row["max_volume_error_surface"])) for row in csv.DictReader(f)
+                   if row.get("max_volume_error_surface")]
+    result["surface_volume_error_pct"] = 100.0 * max(surface) if surface else None
     result["meshes"] = {"initial": paths[0], "final": paths[-1]}
     if t_b is not None:  # Fig. 5: the mesh at the end of the first elastic oscillation
         result["meshes"]["final"] = paths[int(np.argmin(np.abs(times - t_b)))]
@@ -593,6 +599,15 @@ def report_section(paper, results, missing, figures, base):
     lines += ["AUTODYN's radii are Table IV's errors applied to the theory; AUTODYN's middle radius is not printed, "
               "so our middle radius is compared with the incompressible theory, sqrt(r0'^2 + R_m^2 - R0^2), "
               "beside the paper's difference to AUTODYN. Symmetry: " + "; ".join(parts) + ".", ""]
+    surface = [(r["case"], r["surface_volume_error_pct"]) for r in results
+               if r.get("surface_volume_error_pct") is not None]
+    if surface:
+        largest = max(v for _, v in surface)
+        lines += ["Volumetric error at the free surfaces (eq. 46; history.csv's max_volume_error_surface, "
+                  "every history row of the run): the largest is "
+                  + ", ".join(f"{v:.2f} % at {case} mm" for case, v in surface)
+                  + (", within the paper's 'less than 1 % throughout'." if largest < 1.0
+                     else ", above the paper's 'less than 1 % throughout'."), ""]
 
     lines += ["### Figures", ""]
     captions = {"fig3_energies.png": "Fig. 3: kinetic and internal energy, every case run",
