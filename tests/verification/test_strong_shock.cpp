@@ -121,14 +121,15 @@ TEST_P(StrongShock, StaysPlanarOnTheLattice) {
               rho_shocked, 100.0 * scatter, 100.0 * l1_fraction);
   ASSERT_GT(n, 1000.0);
   EXPECT_NEAR(mean, rho_shocked, 0.01 * rho_shocked);
-  // The aim is a scatter below 1 %. The square lattice reaches 0.074 %, the hexagonal one
-  // between periodic sides 0.25 %; between walls the hexagonal lattice reaches 1.12 %, above the
-  // aim: its wall rows (below) disturb the slab, the more so as the wall cells follow the
-  // walls' kinematics (docs/method.md, "Particle motion"; 0.59 % without that).
+  // The aim: a scatter below 1 %, |v| below 1e-3 u* in the slab. The square lattice reaches
+  // 0.074 %, the hexagonal one between periodic sides 0.25 %; between walls the hexagonal
+  // lattice 0.51 % and 8.7e-4 u*: its wall rows (below) disturb the slab. With the generators
+  // near the side walls following their centroids across the channel whatever the flow's
+  // direction it was 1.12 % and 1.07e-3 u* (docs/method.md, "Particle motion").
   const bool hexagonal_walls = !square && !channel.periodic;
-  EXPECT_LT(scatter, hexagonal_walls ? 0.0125 : 0.01);
+  EXPECT_LT(scatter, 0.01);
   EXPECT_LT(l1_fraction, 0.02);
-  EXPECT_LT(fastest_v_slab, (hexagonal_walls ? 2e-3 : 1e-3) * u_star);
+  EXPECT_LT(fastest_v_slab, 1e-3 * u_star);
   // Anywhere: on the square lattice the flow is 1-D up to round-off (observed 5e-11 u*), and so
   // on the hexagonal lattice between periodic sides (2e-14 u*): the scheme keeps the shock
   // planar on either lattice, and what remains is the walls'. Between walls the hexagonal lattice

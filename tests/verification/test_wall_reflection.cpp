@@ -15,6 +15,8 @@
 #include <numbers>
 
 #include "tessera/core/domain.hpp"
+#include "tessera/diagnostics/volume_error.hpp"
+#include "tessera/riemann/exact_riemann.hpp"
 #include "tessera/eos/ideal_gas.hpp"
 #include "tessera/material/material.hpp"
 #include "tessera/solver/simulation.hpp"
@@ -162,6 +164,71 @@ TEST_P(WallReflection, ReachesItsEndTimeWithTheExactReflectedShock) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mach1p3To130, WallReflection, ::testing::Values(1.5, 2.0, 5.0, 20.0, 100.0));
+
+// Gas drawn away from a wall: the ideal gas above moving at +u0 away from the wall x = 0 in a
+// closed tube 1 m long. The wall holds the gas at rest against it, so a rarefaction runs out
+// from it: the exact flow is the Riemann problem (rho1, -u0, p1) | (rho1, u0, p1) about x = 0
+// (its mirror image), u* = 0 (u0 = 1: p* = 0.0454, rho* = 0.211; u0 = 2: p* = 0.0019,
+// rho* = 0.022). Compared over x < 0.4 m at t = 0.2 s, before the shock from the far wall
+// (0.88 m from the near wall at u0 = 2) comes in. Generators by the wall follow
+// their cells' centroids only where eq. (45) would carry them toward the wall faster; here
+// the gas leaves the wall, and eq. (45) moves them (docs/method.md, "Particle motion").
+struct DrawnAway {
+  double u0;
+  Lattice lattice;
+};
+
+class WallRarefaction : public ::testing::TestWithParam<DrawnAway> {};
+
+TEST_P(WallRarefaction, GasDrawnAwayFromAWallFollowsTheExactFan) {
+  const double rho1 = 1.0, p1 = 0.4, u0 = GetParam().u0, length = 1.0, end_time = 0.2;
+  const double compared = 0.4;
+  const Lattice lattice = GetParam().lattice;
+  const double height = tube_height(lattice);
+  const ExactRiemannProblem exact({rho1, -u0, p1}, {rho1, u0, p1}, kGamma);
+  ASSERT_NEAR(exact.star_velocity(), 0.0, 1e-9);
+  const double rho_star = exact.sample(0.0).density;
+  MaterialTable materials{fluid_material("gas", std::make_shared<IdealGas>(kGamma))};
+  RunControl run;
+  run.end_time = end_time;
+  run.cfl = 0.3;
+  Simulation sim(Domain{0.0, length, 0.0, height}, materials,
+                 tube_lattice(lattice, length, height, rho1, p1, kGamma, u0), run);
+  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step(end_time - sim.time());
+  const Particles& q = sim.particles();
+  double l1 = 0.0, volume = 0.0, largest_error = 0.0;
+  const std::vector<double> errors = volume_errors(sim.mesh(), sim.coordinates(), q);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    ASSERT_GT(q.x[i], 0.0);
+    ASSERT_LT(q.x[i], length);
+    if (q.x[i] > compared) continue;
+    l1 += std::abs(q.density[i] - exact.sample(q.x[i] / end_time).density) * q.volume(i);
+    volume += q.volume(i);
+    largest_error = std::max(largest_error, std::abs(errors[i]));
+  }
+  l1 /= volume * (rho1 - rho_star);
+  std::printf("gas drawn away from a wall on the %s lattice, u0 = %g: %ld steps, L1(rho) / "
+              "(rho1 - rho*) = %.4f, largest |V_ERR| within %.2f m = %.3f\n",
+              lattice_name(lattice), u0, sim.step_count(), l1, compared, largest_error);
+  EXPECT_LE(l1, 0.02);
+  // The wall cells stretch as the gas leaves: their generators kept at their centroids keep
+  // the geometry near m / rho (u0 = 1: 0.15 square, 0.43 hexagonal). Moved by eq. (45) where
+  // it would not carry them toward the wall faster, they ran ahead of their cells: 0.69 and
+  // 1.64. At u0 = 2 the gas at the wall is 45 times rarer than it was, and 1.4-1.6 remains.
+  if (u0 == 1.0) {
+    EXPECT_LE(largest_error, lattice == Lattice::square ? 0.3 : 0.6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Speeds, WallRarefaction,
+    ::testing::Values(DrawnAway{1.0, Lattice::square}, DrawnAway{2.0, Lattice::square},
+                      DrawnAway{1.0, Lattice::hexagonal_rows_along_flow},
+                      DrawnAway{2.0, Lattice::hexagonal_rows_along_flow}),
+    [](const auto& info) {
+      return std::string(lattice_name(info.param.lattice)) + "_u" +
+             std::to_string(static_cast<int>(info.param.u0));
+    });
 
 // The hexagonal lattice with its rows along the flow, at Mach 27 and 130, between side walls
 // (and at Mach 130 between periodic sides, where the lattice continues across them: no

@@ -1,5 +1,6 @@
 #include "tessera/solver/particle_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,25 @@ namespace {
 // reach it and stay clear of the second row of a channel's side walls once a shock along the
 // channel has thinned the cells (docs/method.md, "Particle motion").
 constexpr double kWallBand = 3.0;
+// The share of a near-wall cell's speed normal to the wall from which its generator follows the
+// centroid in full (gas striking the wall or drawn away from it); below it the centroid only
+// holds the generator back from the wall (a flow along the wall). 0.1 left Toro's test 3 on a
+// hexagonal lattice between walls with a density scatter of 0.67 % in its shocked slab, 0.3
+// 0.51 % and |v| 8.7e-4 u*, 1 (the share itself) 0.47 % and 1.0e-3 u* (docs/method.md,
+// "Particle motion").
+constexpr double kNormalShare = 0.3;
+
+// Along one axis, the velocity of a generator near a wall on that axis (`wall_low`: the wall is
+// the axis's low side), from eq. (45)'s `own`, its cell centroid's `centroid` and the share
+// `normal_share` (0 to 1) of the cell's speed that is normal to the wall: the centroid's where
+// the flow strikes the wall or leaves it, and where it runs along the wall the one of the two
+// that carries the generator less toward the wall, blended between (so the motion is
+// continuous in the velocity). A cell at rest counts as striking.
+double near_wall_velocity(double own, double centroid, double normal_share, bool wall_low) {
+  const double no_faster = wall_low ? std::max(own, centroid) : std::min(own, centroid);
+  const double weight = std::min(1.0, normal_share / kNormalShare);
+  return weight * centroid + (1.0 - weight) * no_faster;
+}
 
 }  // namespace
 
@@ -35,7 +55,7 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
     velocity_x[c] = cell_u[c];
     velocity_y[c] = cell_v[c];
     // Which walls the cell touches (a corner image is not a wall face of its own).
-    bool x_wall = false, y_wall = false;
+    bool x_low = false, x_high = false, y_low = false, y_high = false;
     const int last_ghost_face = mesh.cell_touches_ghost[c] ? end : begin;  // none to look at
     for (int k = begin; k < last_ghost_face; ++k) {
       const int f = mesh.cell_faces[k];
@@ -43,8 +63,10 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
       const std::size_t g = static_cast<std::size_t>(mesh.face_right[f]) - mesh.n_cells;
       if (mesh.is_corner_image(g)) continue;
       const Side side = mesh.ghost_face_side(f);
-      x_wall = x_wall || side == Side::x_min || side == Side::x_max;
-      y_wall = y_wall || side == Side::y_min || side == Side::y_max;
+      x_low = x_low || side == Side::x_min;
+      x_high = x_high || side == Side::x_max;
+      y_low = y_low || side == Side::y_min;
+      y_high = y_high || side == Side::y_max;
     }
     // Or its generator lies within kWallBand cell sizes of a reflective side.
     const double xp = points.x[c], yp = points.y[c];
@@ -55,9 +77,16 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
       return domain.kind(side) == BoundaryKind::wall && distance * distance < widest_band_squared &&
              distance < kWallBand * cell_size(mesh, static_cast<std::size_t>(c));
     };
-    x_wall = x_wall || near(Side::x_min, xp - domain.x_min) || near(Side::x_max, domain.x_max - xp);
-    y_wall = y_wall || near(Side::y_min, yp - domain.y_min) || near(Side::y_max, domain.y_max - yp);
-    if (!x_wall && !y_wall) continue;
+    const double to_x_min = xp - domain.x_min, to_x_max = domain.x_max - xp;
+    const double to_y_min = yp - domain.y_min, to_y_max = domain.y_max - yp;
+    x_low = x_low || near(Side::x_min, to_x_min);
+    x_high = x_high || near(Side::x_max, to_x_max);
+    y_low = y_low || near(Side::y_min, to_y_min);
+    y_high = y_high || near(Side::y_max, to_y_max);
+    if (!x_low && !x_high && !y_low && !y_high) continue;
+    // Between two walls of an axis (a channel a few cells wide), the nearer one.
+    const bool x_wall_low = x_low && (!x_high || to_x_min <= to_x_max);
+    const bool y_wall_low = y_low && (!y_high || to_y_min <= to_y_max);
     // The centroid of the polygon, from triangles about the particle.
     double twice_area = 0.0, cx = 0.0, cy = 0.0;
     for (int k = begin; k < end; ++k) {
@@ -82,8 +111,13 @@ void generator_velocity(const Mesh& mesh, const PointPositions& points,
       sx += swept * (mesh.face_mid_x[f] - cx);
       sy += swept * (mesh.face_mid_y[f] - cy);
     }
-    if (x_wall) velocity_x[c] = sx / (0.5 * twice_area);
-    if (y_wall) velocity_y[c] = sy / (0.5 * twice_area);
+    const double speed = std::hypot(cell_u[c], cell_v[c]);
+    const double share_x = speed > 0.0 ? std::abs(cell_u[c]) / speed : 1.0;
+    const double share_y = speed > 0.0 ? std::abs(cell_v[c]) / speed : 1.0;
+    if (x_low || x_high)
+      velocity_x[c] = near_wall_velocity(cell_u[c], sx / (0.5 * twice_area), share_x, x_wall_low);
+    if (y_low || y_high)
+      velocity_y[c] = near_wall_velocity(cell_v[c], sy / (0.5 * twice_area), share_y, y_wall_low);
   }
 }
 

@@ -11,7 +11,10 @@ namespace tessera {
 // The velocity at level n with which each particle enters eq. (45): its cell's own velocity
 // (u, v), except normal to a reflective wall or inflow aperture that the cell touches, or to a
 // reflective side of the domain its generator lies within three cell sizes of, where it is the
-// velocity of the cell's centroid implied by the normal velocities of its faces. A
+// velocity of the cell's centroid implied by the normal velocities of its faces when the flow
+// strikes the wall or leaves it, and where the flow runs along the wall, whichever of the two
+// carries the generator less toward the wall (blended by the share of the speed normal to the
+// wall). A
 // face of length S_k moving along its outward normal at w_k sweeps area w_k S_k about its
 // midpoint x_k, so d(V x_c)/dt = sum_k w_k S_k x_k and, with dV/dt = sum_k w_k S_k,
 //   dx_c/dt = (1/V) sum_k w_k S_k (x_k - x_c),
