@@ -87,7 +87,7 @@ void print_summary(std::ostream& out, const std::string& how, const RunSummary& 
       "{}: {} steps, {} mesh rebuilds, t = {:.6g} s, {:.2f} s wall, {:.3g} particle-steps/s\n"
       "      total energy change {:.3e} (relative), mass change {:.3e}, largest surface "
       "volumetric error {:.3e}\n"
-      "{}{}{}"
+      "{}{}{}{}"
       "      outputs in {}\n",
       how, s.steps, s.rebuilds, s.time, s.wall_seconds,
       s.wall_seconds > 0 ? static_cast<double>(s.particle_steps) / s.wall_seconds : 0.0,
@@ -95,6 +95,10 @@ void print_summary(std::ostream& out, const std::string& how, const RunSummary& 
       s.void_removed + s.void_added > 0
           ? fmt::format("      void particles: {} removed, {} added\n", s.void_removed,
                         s.void_added)
+          : std::string(),
+      s.particles_merged > 0
+          ? fmt::format("      material particles merged: {} (crowded pairs, mesh.merge_closer_than)\n",
+                        s.particles_merged)
           : std::string(),
       s.outflow_removed > 0
           ? fmt::format("      {} particles left through outflow sides (counted in the "

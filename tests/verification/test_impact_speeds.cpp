@@ -14,7 +14,9 @@
 // the left wall is not in the totals): their mass, momentum and total energy stay at their
 // initial values, and, because eq. (45) moves every particle with the trapezoidal mean of its
 // velocities, x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2, the centre of mass moves at exactly
-// P / M: sum m x advances by dt (P^n + P^{n+1}) / 2 = dt P each step.
+// P / M: sum m x advances by dt (P^n + P^{n+1}) / 2 = dt P each step. The deck merges crowded
+// particles of one material (docs/method.md, "Crowded material particles merge"): a merge keeps
+// mass, momentum, total energy and the centre of mass, so all of this holds through them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,8 +80,10 @@ TEST_P(ImpactSpeeds, ReachesItsEndAndTheMaterialsMoveAsOneClosedSystem) {
   RecordProperty("steps", std::to_string(sim.step_count()));
   RecordProperty("void_removed", std::to_string(sim.void_removed()));
   RecordProperty("void_added", std::to_string(sim.void_added()));
+  RecordProperty("particles_merged", std::to_string(sim.particles_merged()));
   const double momentum = std::hypot(start.momentum_x, start.momentum_y);
-  EXPECT_EQ(end.mass, start.mass);
+  // Exact but for the order of the sums where crowded particles merged (mesh.merge_closer_than).
+  EXPECT_NEAR(end.mass, start.mass, 1e-14 * start.mass);
   EXPECT_NEAR(end.momentum_x, start.momentum_x, 1e-12 * momentum);
   EXPECT_NEAR(end.momentum_y, start.momentum_y, 1e-12 * momentum);
   EXPECT_NEAR(end.total_energy, start.total_energy, 1e-12 * start.total_energy);

@@ -93,6 +93,7 @@ void write_file(const fs::path& path, const SimulationStateView& s, const Output
   write_attribute(file, "steps_since_rebuild", counters.steps_since_rebuild);
   write_attribute(file, "void_removed", counters.void_removed);
   write_attribute(file, "void_added", counters.void_added);
+  write_attribute(file, "particles_merged", counters.particles_merged);
   write_attribute(file, "outflow_removed", counters.outflow_removed);
 
   create_group(file, "/boundary_flow");
@@ -168,6 +169,9 @@ Checkpoint read_file(hid_t file) {
   counters.steps_since_rebuild = read_attribute<int>(file, "steps_since_rebuild");
   counters.void_removed = read_attribute<long>(file, "void_removed");
   counters.void_added = read_attribute<long>(file, "void_added");
+  // Checkpoints written before particles could merge (the same version) have none.
+  counters.particles_merged =
+      H5Aexists(file, "particles_merged") > 0 ? read_attribute<long>(file, "particles_merged") : 0;
   counters.outflow_removed = read_attribute<long>(file, "outflow_removed");
   for (const auto& [name, member] : kFlowColumns) {
     const auto values = read_vector<double>(file, fmt::format("/boundary_flow/{}", name), 4);

@@ -53,6 +53,7 @@ struct Unweighted {
     return CGAL::circumcenter(a, b, c);
   }
   static std::size_t hidden(const Triangulation&) { return 0; }
+  static void hidden_points(const Triangulation&, std::vector<int>&) {}
 };
 
 struct Weighted {
@@ -84,6 +85,17 @@ struct Weighted {
     return t.weighted_circumcenter(a, b, c);
   }
   static std::size_t hidden(const Triangulation& t) { return t.number_of_hidden_vertices(); }
+  // Each hidden point and the finite corners of the triangle it lies hidden in.
+  static void hidden_points(const Triangulation& t, std::vector<int>& out) {
+    for (auto v = t.hidden_vertices_begin(); v != t.hidden_vertices_end(); ++v) {
+      if (v->info() >= 0) out.push_back(v->info());
+      const auto f = v->face();
+      if (f == nullptr) continue;
+      for (int j = 0; j < 3; ++j)
+        if (!t.is_infinite(f->vertex(j)) && f->vertex(j)->info() >= 0)
+          out.push_back(f->vertex(j)->info());
+    }
+  }
 };
 
 constexpr int kFramePoints = 4;
@@ -322,10 +334,13 @@ auto TriangulationState<Kind>::insert_point(const PointPositions& points, int i,
 
 template <class Kind>
 void TriangulationState<Kind>::throw_if_hidden() const {
-  if (Kind::hidden(dt) > 0)
-    throw EmptyPowerCell(fmt::format("{} particles' power cells are empty (their weights are "
-                                     "too far below their neighbours')",
-                                     Kind::hidden(dt)));
+  if (Kind::hidden(dt) == 0) return;
+  std::vector<int> points;
+  Kind::hidden_points(dt, points);
+  throw EmptyPowerCell(fmt::format("{} particles' power cells are empty (their weights are "
+                                   "too far below their neighbours')",
+                                   Kind::hidden(dt)),
+                       std::move(points));
 }
 
 // Lawson's flips: an edge whose opposite point lies inside the circumcircle of the triangle

@@ -21,10 +21,13 @@ namespace tessera {
 
 // A particle whose power weight is so far below its neighbours' that its power cell is empty
 // (its neighbours moved closer since the weights were set): the caller sets the weights
-// again and rebuilds.
+// again and rebuilds. `points`: the hidden points and the corners of the triangles that hide
+// them (point indices, ghosts included), whose weights are the cause.
 class EmptyPowerCell : public PhysicsError {
  public:
-  using PhysicsError::PhysicsError;
+  EmptyPowerCell(const std::string& message, std::vector<int> points)
+      : PhysicsError(message), points(std::move(points)) {}
+  std::vector<int> points;
 };
 
 // The finite triangles as flat arrays. Corners run counter-clockwise, the smallest index

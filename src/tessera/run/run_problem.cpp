@@ -123,6 +123,7 @@ RunSummary summarize(const Simulation& sim, const OutputProgress& progress, long
   summary.rebuilds = sim.rebuild_count();
   summary.void_removed = sim.void_removed();
   summary.void_added = sim.void_added();
+  summary.particles_merged = sim.particles_merged();
   summary.time = sim.time();
   summary.particle_steps =
       (sim.step_count() - first_step) * static_cast<long>(sim.particles().size());

@@ -33,6 +33,7 @@ struct RunSummary {
   long outflow_removed = 0;          // particles that left through outflow sides
   double largest_surface_volume_error = 0.0;  // over the history rows of the whole run
   long void_removed = 0, void_added = 0;       // void particles, since t = 0
+  long particles_merged = 0;                   // material particles merged into others, since t = 0
   int stop_signal = 0;  // SIGINT or SIGTERM when the run was asked to stop early, else 0
   StepTimings timings;  // wall time in each phase of the step, this invocation
 };

@@ -147,6 +147,8 @@ VolumeMatchingControl read_mesh(TableReader table) {
       table.get_number("face_margin", control.face_margin, Range::closed(0.01, 0.4));
   control.rebuild_above =
       table.get_number("rebuild_above", control.rebuild_above, Range::at_least(0));
+  control.merge_closer_than =
+      table.get_number("merge_closer_than", control.merge_closer_than, Range::closed(0, 0.5));
   table.reject_unknown_keys();
   return control;
 }

@@ -35,6 +35,10 @@ constexpr double kVoidStepFraction = 0.5;
 // (docs/method.md, "Particle motion").
 constexpr double kWallStandoff = 0.05;
 
+// How many times a build that left a power cell empty resets only the weights behind it
+// before every weight goes back to 0 (Simulation::build_mesh).
+constexpr int kLocalWeightResets = 3;
+
 }  // namespace
 
 Simulation::Simulation(const Domain& domain, MaterialTable materials, Particles particles,
@@ -97,13 +101,23 @@ void Simulation::rebuild_mesh() {
 void Simulation::build_mesh() {
   if (domain_.periodic_x() || domain_.periodic_y())
     for (std::size_t i = 0; i < particles_.size(); ++i) domain_.wrap(particles_.x[i], particles_.y[i]);
-  try {
-    mesh_builder_.build(particles_, domain_, mesh_, points_);
-  } catch (const EmptyPowerCell&) {
-    // Neighbours that closed in since the weights were set: start again from the Voronoi mesh
-    // (solver/volume_matching.hpp); the next rebuilds set the weights again.
-    std::fill(particles_.power_weight.begin(), particles_.power_weight.end(), 0.0);
-    mesh_builder_.build(particles_, domain_, mesh_, points_);
+  // Neighbours that closed in since the weights were set left a power cell empty: the weights
+  // of the particles behind it (the hidden ones and those that hide them) go back to 0 and the
+  // mesh is built again; after kLocalWeightResets such tries every weight does (the Voronoi
+  // mesh), and the next rebuilds set them again (solver/volume_matching.hpp).
+  for (int attempt = 0;; ++attempt) {
+    try {
+      mesh_builder_.build(particles_, domain_, mesh_, points_);
+      break;
+    } catch (const EmptyPowerCell& empty) {
+      if (attempt == kLocalWeightResets) {
+        std::fill(particles_.power_weight.begin(), particles_.power_weight.end(), 0.0);
+        mesh_builder_.build(particles_, domain_, mesh_, points_);
+        break;
+      }
+      // The ghosts of this build are made before its triangulation: their sources are known.
+      for (const int p : empty.points) particles_.power_weight[mesh_.particle_of(p)] = 0.0;
+    }
   }
   vertex_motion_.mesh_built(points_, mesh_);
   ++timings_.mesh_builds;
@@ -322,6 +336,14 @@ void Simulation::rebuild_next_mesh(bool same_particles) {
   }
   try {
     rebuild_mesh();
+    // Material particles crowded together merge (solver/particle_merging.hpp); the mesh is then
+    // made again for the new set.
+    if (run_.volume_matching.merge_closer_than > 0.0) {
+      const long merged = merging_.merge_crowded(mesh_, points_, *coordinates_, materials_,
+                                                 run_.volume_matching.merge_closer_than, particles_);
+      counters_.particles_merged += merged;
+      if (merged > 0) build_mesh();
+    }
     // Void particles squeezed out or spread thin are removed or split; the mesh is then made
     // again for the new set (solver/void_population.hpp).
     if (has_void_) {

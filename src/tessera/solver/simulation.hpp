@@ -26,6 +26,7 @@
 #include "tessera/solver/hydro_operator.hpp"
 #include "tessera/solver/inflow_aperture.hpp"
 #include "tessera/solver/outflow_sides.hpp"
+#include "tessera/solver/particle_merging.hpp"
 #include "tessera/solver/run_control.hpp"
 #include "tessera/solver/simulation_state.hpp"
 #include "tessera/solver/step_timings.hpp"
@@ -73,6 +74,7 @@ class Simulation {
   // Void particles removed and added since the start (solver/void_population.hpp).
   long void_removed() const { return counters_.void_removed; }
   long void_added() const { return counters_.void_added; }
+  long particles_merged() const { return counters_.particles_merged; }
   // Particles (void or not) that have left through outflow sides since the start.
   long outflow_removed() const { return counters_.outflow_removed; }
   // What the materials have lost through each side since the start (solver/boundary_flow.hpp).
@@ -128,6 +130,7 @@ class Simulation {
   OutflowSides outflow_;
   KinematicVoid kinematic_void_;
   VoidPopulation void_population_;
+  ParticleMerging merging_;
   VolumeMatching volume_matching_;
   bool any_strength_ = false;
   bool any_failure_ = false;  // some material can spall ([material.failure])

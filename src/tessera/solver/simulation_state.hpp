@@ -21,6 +21,7 @@ struct SimulationCounters {
   long rebuilds = 0;
   int steps_since_rebuild = 0;
   long void_removed = 0, void_added = 0;  // void particles, since the start
+  long particles_merged = 0;               // material particles merged into others, since the start
   long outflow_removed = 0;                // particles that left through outflow sides
   BoundaryFlow boundary_flow;              // what has left through each side
 };

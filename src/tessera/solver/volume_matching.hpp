@@ -26,6 +26,10 @@ struct VolumeMatchingControl {
   // The mesh is built again with the new weights at once when a material cell's |V_ERR| on
   // the mesh just built exceeds this; below it the new weights wait for the next rebuild.
   double rebuild_above = 0.005;
+  // Two touching particles of one material closer than this fraction of their size merge at a
+  // rebuild (solver/particle_merging.hpp): where they crowd, the margins cap their weights.
+  // 0: never.
+  double merge_closer_than = 0.0;
 };
 
 class VolumeMatching {
