@@ -17,8 +17,9 @@ paper's figures (validation/paper_numbers_hv_impact.toml):
     the axis, among plate particles within 4 mm of the plate's initial position;
   - the volumetric error of eq. (46): the largest at a free surface over the run, and at 1, 4
     and 8 us the share of the materials' mass in cells above 1 % and 10 %, and the largest;
-  - the void particles removed and added, the steps, the rebuilds and the meshes they built
-    and their share of the wall time (from the run's log), the timestep (from history.csv);
+  - the void particles removed and added, the material particles merged, the steps, the
+    rebuilds and the meshes they built and their share of the wall time (from the run's log),
+    the timestep (from history.csv);
 and draws, as the paper's Figs. 12 (aluminium) and 14 (steel), the pressure with 1 GPa
 contours and the material interfaces (`tessera render --field pressure --contours 1e9`) and
 the materials (`--field material`) at 1, 2, ..., 8 us (--times: others), the pressure on one colour scale
@@ -279,6 +280,9 @@ def log_figures(out):
     m = re.search(r"void particles: (\d+) removed, (\d+) added", text)
     if m:
         figures["void_removed"], figures["void_added"] = int(m.group(1)), int(m.group(2))
+    m = re.search(r"material particles merged: (\d+)", text)
+    if m:
+        figures["particles_merged"] = int(m.group(1))
     m = re.search(r"tessera: (\d+) particles", text)
     if m:
         figures["initial_particles"] = int(m.group(1))
@@ -543,6 +547,9 @@ def report_section(paper, done, missing, figures, base, times_us=PICTURE_TIMES_U
             extra.append(f"{log['steps']:,} steps")
         if "void_removed" in log:
             extra.append(f"void particles {log['void_removed']:,} removed, {log['void_added']:,} added")
+        if "particles_merged" in log:
+            extra.append(f"{log['particles_merged']:,} crowded material particles merged into others "
+                         "(docs/method.md, 'Crowded material particles merge')")
         if "energy_change" in log:
             extra.append(f"total energy change {log['energy_change']:.1e} (relative)")
         if "rebuilds" in log:
