@@ -324,11 +324,13 @@ template <class Kind>
 auto TriangulationState<Kind>::insert_point(const PointPositions& points, int i, FaceHandle hint)
     -> VertexHandle {
   const std::size_t before = dt.number_of_vertices();
+  const std::size_t before_all = before + Kind::hidden(dt);
   const VertexHandle v = dt.insert(Kind::point(points.x[i], points.y[i], points.weight[i]), hint);
+  // A new vertex, visible or hidden at once, is named before any error can name it.
+  if (dt.number_of_vertices() + Kind::hidden(dt) == before_all + 1) v->info() = i;
   throw_if_hidden();
   if (dt.number_of_vertices() != before + 1)
     throw PhysicsError("two particles occupy the same position; the Voronoi mesh is undefined");
-  v->info() = i;
   return v;
 }
 

@@ -116,7 +116,9 @@ void Simulation::build_mesh() {
         break;
       }
       // The ghosts of this build are made before its triangulation: their sources are known.
-      for (const int p : empty.points) particles_.power_weight[mesh_.particle_of(p)] = 0.0;
+      for (const int p : empty.points)
+        if (p >= 0 && static_cast<std::size_t>(p) < mesh_.n_points())
+          particles_.power_weight[mesh_.particle_of(p)] = 0.0;
     }
   }
   vertex_motion_.mesh_built(points_, mesh_);
