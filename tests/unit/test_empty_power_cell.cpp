@@ -54,5 +54,31 @@ TEST(EmptyPowerCell, NamesTheHiddenParticleAndThoseThatHideIt) {
   EXPECT_NO_THROW(VoronoiMeshBuilder().build(q, box, mesh, points));
 }
 
+// The same when the cell empties in a repair of the last triangulation: the new particle is
+// inserted into it, hidden at once, and must be named by its own index (it had none before it
+// was named: the reset wrote to whatever particle the garbage index held).
+TEST(EmptyPowerCell, AParticleHiddenAsTheRepairInsertsItIsNamed) {
+  const Domain box{0.0, 10.0, 0.0, 10.0};
+  Mesh mesh;
+  PointPositions points;
+  VoronoiMeshBuilder kept;
+  Particles p = weighted_lattice(0.01);
+  kept.build(p, box, mesh, points);
+  p.add(4.6, 4.4, 0.0, 0.0, 1.0, 1.0, 0.0, 0, false);  // index 100, weight below -0.99
+  p.power_weight.back() = -2.0;
+  std::vector<int> named;
+  try {
+    kept.build(p, box, mesh, points);
+  } catch (const EmptyPowerCell& empty) {
+    named = empty.points;
+  }
+  ASSERT_FALSE(named.empty()) << "the repair did not find the empty power cell";
+  EXPECT_NE(std::find(named.begin(), named.end(), 100), named.end());
+  for (const int q : named) {
+    ASSERT_GE(q, 0);
+    ASSERT_LT(static_cast<std::size_t>(q), mesh.n_points());
+  }
+}
+
 }  // namespace
 }  // namespace tessera
