@@ -12,6 +12,18 @@ void Particles::move_particle(std::size_t from, std::size_t to) {
   for_each_particle_array(*this, [=](const char*, auto& values) { values[to] = values[from]; });
 }
 
+std::size_t Particles::remove_flagged(const std::vector<std::uint8_t>& leaves) {
+  const std::size_t total = size();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < total; ++i) {
+    if (i < leaves.size() && leaves[i]) continue;
+    if (kept != i) move_particle(i, kept);
+    ++kept;
+  }
+  resize(kept);
+  return total - kept;
+}
+
 void Particles::add(double px, double py, double pu, double pv, double pmass, double pdensity,
                     double pinternal_energy, int pmaterial, bool pvoid) {
   const std::size_t i = size();

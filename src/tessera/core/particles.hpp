@@ -42,6 +42,10 @@ struct Particles {
   // Copies particle `from` over particle `to` (every field), for closing up the arrays.
   void move_particle(std::size_t from, std::size_t to);
 
+  // Drops every particle i < leaves.size() with leaves[i] != 0 and closes up the arrays in
+  // order (particles past the flags, e.g. appended since, stay); returns how many left.
+  std::size_t remove_flagged(const std::vector<std::uint8_t>& leaves);
+
   double volume(std::size_t i) const { return mass[i] / density[i]; }
 };
 

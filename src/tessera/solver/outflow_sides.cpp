@@ -41,14 +41,7 @@ std::size_t OutflowSides::remove_particles_at_sides(const Mesh& mesh, Particles&
       break;
     }
   }
-  if (leaving == 0) return 0;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (leaving_[i]) continue;
-    if (kept != i) particles.move_particle(i, kept);
-    ++kept;
-  }
-  particles.resize(kept);
+  if (leaving > 0) particles.remove_flagged(leaving_);
   return leaving;
 }
 

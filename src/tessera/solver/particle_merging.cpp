@@ -88,15 +88,7 @@ long ParticleMerging::merge_crowded(const Mesh& mesh, const PointPositions& poin
     leaves_[other] = 1;
     ++merged;
   }
-  if (merged == 0) return 0;
-  // Close up the arrays in order.
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (leaves_[i]) continue;
-    if (kept != i) particles.move_particle(i, kept);
-    ++kept;
-  }
-  particles.resize(kept);
+  if (merged > 0) particles.remove_flagged(leaves_);
   return merged;
 }
 

@@ -246,17 +246,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     ++change.added;
   }
   if (control.open_cracks) change.added += open_cracks(mesh, coordinates, particles);
-  std::size_t kept = 0;
-  const std::size_t total = particles.size();
-  for (std::size_t i = 0; i < total; ++i) {
-    if (i < static_cast<std::size_t>(n) && remove_[i]) {
-      ++change.removed;
-      continue;
-    }
-    if (kept != i) particles.move_particle(i, kept);
-    ++kept;
-  }
-  particles.resize(kept);
+  change.removed += particles.remove_flagged(remove_);
   return change;
 }
 
