@@ -1,5 +1,6 @@
 #include "tessera/solver/void_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tessera/solver/inflow_aperture.hpp"
@@ -13,6 +14,9 @@ constexpr double kVolumeErrorRelaxation = 0.2;
 // How strongly a void particle beside material keeps to its neighbours' mean velocity where
 // the normals of its faces with material leave its velocity free (see below).
 constexpr double kTangentialRegularisation = 0.1;
+// The nearest a void particle comes to a material neighbour, as a fraction of that cell's size
+// sqrt(m / rho): the face between them stays a quarter of the size from the material particle.
+constexpr double kMaterialStandoff = 0.5;
 }  // namespace
 
 void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPositions& points,
@@ -79,9 +83,15 @@ void KinematicVoid::update_velocities(double dt, const Mesh& mesh, const PointPo
       // A material neighbour: follow it, drawn toward it so as to remove its share S_k / S_void
       // of a fraction of the material cell's area error within this step: moving the face's
       // particle by d along n moves the face by d / 2 and changes the cell's area by S_k d / 2.
-      const double excess = mesh.cell_area[nb] - coordinates.in_plane_area(mesh, nb, particles.volume(nb));
-      const double pull =
-          kVolumeErrorRelaxation * 2.0 * excess / (void_face_length_[nb] * dt);
+      // The pull stops kMaterialStandoff of the cell's size short of the material particle (and
+      // pushes a void particle nearer than that back out): drawn onto the particle, the face
+      // would pass through it, no further pull could shrink the cell, and the power weight
+      // beside it would be held near 0 (solver/volume_matching.hpp) while the cell stayed large.
+      const double thermodynamic_area = coordinates.in_plane_area(mesh, nb, particles.volume(nb));
+      const double excess = mesh.cell_area[nb] - thermodynamic_area;
+      const double room = dx * nx + dy * ny - kMaterialStandoff * std::sqrt(thermodynamic_area);
+      const double pull = std::min(kVolumeErrorRelaxation * 2.0 * excess / (void_face_length_[nb] * dt),
+                                   room / dt);
       surface_weight += length;
       surface_u += length * (particles.u[nb] + pull * nx);
       surface_v += length * (particles.v[nb] + pull * ny);

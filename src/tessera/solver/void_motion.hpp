@@ -12,7 +12,9 @@
 // is too large (V_ERR > 0, eq. 46) draws its void neighbours in (criterion iii) and one too
 // small pushes them out. The mean fills in what the normals leave free (along a flat surface,
 // the tangent); where a void particle sits in a corner between two surfaces it follows each
-// one's normal motion, which the mean of their velocities does not.
+// one's normal motion, which the mean of their velocities does not. The pull stops half the
+// material cell's size sqrt(m / rho) short of the material particle, and pushes a nearer void
+// particle back out to there: b_k <= u_k . n_k + (gap_k - size_k / 2) / dt.
 // Any other void particle takes the mean velocity of its void neighbours and of its mirror
 // images across the walls (weights S_k / d_k), one Jacobi sweep per step: the motion of the
 // surfaces spreads into the void a cell per step, faster than any surface moves, and no void
