@@ -40,11 +40,12 @@ repository keeps in `validation/paper_numbers_*.toml` with their table numbers. 
 this file by hand: run `make validate` (every run, then this report) or `make report` (the
 report from the runs already in `out/`).
 
-`make validate` runs, one thread each, one after the other: the low-velocity impact at its
-five resolutions (about 3.5 min in all on one core, most of it the two finest), the two
-high-velocity impacts (about 3 min each, then each again to 3 us at half and at 1.33 times
-the paper's resolution, about 3 min more) and the three shells (about 40 s each), so about
-20 min on the machine below; each section gives the wall time of each of its runs.
+`make validate` runs, one thread each, one after the other: the three shells (about 80 s
+each on one core), the low-velocity impact at its five resolutions (about 3 min in all, most
+of it the two finest) and the two high-velocity impacts (3 and 2 min on two threads on a
+quiet day, 1.5-2 times that on one), each then again to 3 us at half and at 1.33 times the
+paper's resolution (a few minutes more), so about half an hour on the machine below; each
+section gives the wall time and the threads of each of its runs.
 """
 
 
