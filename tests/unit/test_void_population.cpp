@@ -5,6 +5,7 @@
 // reference and the fine void would spread through the coarse).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tessera/mesh/coordinates.hpp"
@@ -63,6 +64,85 @@ TEST(VoidPopulation, VoidOpenedUpAmongItsNeighboursIsSplit) {
   EXPECT_EQ(change.removed, 0);
   ASSERT_EQ(p.size(), before + 1);
   EXPECT_EQ(p.mass.back(), 0.8 * kRho);
+}
+
+// Material below y = 6 and void above, on the unit lattice of the 12 x 12 box, each particle
+// holding its lattice cell (m / rho = 1), but the void particle above the surface cell at
+// (5.5, 5.5) missing, so that cell reaches up into the gap (area 1.25), and that cell
+// compressed to m / rho = 0.6: its area is 2.08 times its m / rho.
+constexpr int kGapCell = 5 * 12 + 5;
+constexpr double kGapCellVolume = 0.6;
+Particles surface_with_a_gap() {
+  Particles p;
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i)
+      if (!(i == 5 && j == 6)) p.add(i + 0.5, j + 0.5, 0.0, 0.0, kRho, kRho, 0.0, 0, j >= 6);
+  p.mass[kGapCell] = kRho * kGapCellVolume;
+  return p;
+}
+
+struct BuiltMesh {
+  Mesh mesh;
+  PointPositions points;
+};
+BuiltMesh build(const Particles& p) {
+  BuiltMesh built;
+  VoronoiMeshBuilder().build(p, Domain{0.0, 12.0, 0.0, 12.0}, built.mesh, built.points);
+  return built;
+}
+
+TEST(VoidPopulation, ASurfaceCellFarLargerThanItsMassFillsWithVoid) {
+  Particles p = surface_with_a_gap();
+  const int cell = kGapCell;
+  BuiltMesh before = build(p);
+  const double area_before = before.mesh.cell_area[cell];
+  ASSERT_NEAR(area_before, 1.25, 1e-12);  // V_ERR 108 % > fill_above = 0.5: it fills
+  // The expected new void particle: on the join to the void neighbour across the cell's
+  // longest face with void, where the bisector lies (A - m/rho) / S inside the present face
+  // (weights 0: at D / 2), no nearer either particle than half the cell's size sqrt(m/rho).
+  int face = -1;
+  for (int k = before.mesh.cell_face_offset[cell]; k < before.mesh.cell_face_offset[cell + 1]; ++k) {
+    const int f = before.mesh.cell_faces[k];
+    if (!before.mesh.is_ghost_face(f) && p.is_void[before.mesh.neighbour_particle(f, cell)] &&
+        (face < 0 || before.mesh.face_length[f] > before.mesh.face_length[face]))
+      face = f;
+  }
+  ASSERT_GE(face, 0);
+  const int gap_void = before.mesh.neighbour_particle(face, cell);
+  const double dx = p.x[gap_void] - p.x[cell], dy = p.y[gap_void] - p.y[cell];
+  const double d = std::hypot(dx, dy);
+  const double standoff = 0.5 * std::sqrt(kGapCellVolume);
+  const double along =
+      std::max(standoff, d - 2.0 * (area_before - kGapCellVolume) / before.mesh.face_length[face]);
+  ASSERT_LE(along, d - standoff);
+
+  VoidPopulation population;
+  const std::size_t n = p.size();
+  const VoidPopulationChange change =
+      population.adjust(before.mesh, before.points, PlanarCoordinates(), VoidControl{}, p);
+  EXPECT_EQ(change.added, 1);
+  EXPECT_EQ(change.removed, 0);
+  ASSERT_EQ(p.size(), n + 1);
+  EXPECT_NEAR(p.x.back(), p.x[cell] + along * dx / d, 1e-12);
+  EXPECT_NEAR(p.y.back(), p.y[cell] + along * dy / d, 1e-12);
+  EXPECT_EQ(p.is_void.back(), 1);
+  // The cell then holds its mass far better: of its excess 0.65, less than a quarter is left
+  // (0.155; the rest lies beyond the reach of one particle at the standoff).
+  const BuiltMesh after = build(p);
+  EXPECT_LT(std::abs(after.mesh.cell_area[cell] - kGapCellVolume), 0.25 * (area_before - kGapCellVolume));
+}
+
+TEST(VoidPopulation, NoFillBelowTheThresholdOrWhenOff) {
+  Particles p = surface_with_a_gap();
+  BuiltMesh before = build(p);
+  const double error = before.mesh.cell_area[kGapCell] / kGapCellVolume - 1.0;
+  VoidControl control;
+  control.fill_above = 1.01 * error;  // just above the cell's error
+  Particles q = p;
+  EXPECT_EQ(VoidPopulation().adjust(before.mesh, before.points, PlanarCoordinates(), control, q).added, 0);
+  control.fill_above = 0.0;  // never
+  q = p;
+  EXPECT_EQ(VoidPopulation().adjust(before.mesh, before.points, PlanarCoordinates(), control, q).added, 0);
 }
 
 }  // namespace

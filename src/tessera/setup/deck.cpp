@@ -133,6 +133,7 @@ VoidControl read_void(TableReader table) {
   control.remove_fraction =
       table.get_number("remove_fraction", control.remove_fraction, Range::closed(0, 0.5));
   control.split_ratio = table.get_number("split_ratio", control.split_ratio, Range::at_least(2));
+  control.fill_above = table.get_number("fill_above", control.fill_above, Range::at_least(0));
   control.open_cracks = table.get_bool("open_cracks", control.open_cracks);
   table.reject_unknown_keys();
   return control;

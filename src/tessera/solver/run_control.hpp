@@ -28,6 +28,10 @@ struct VoidControl {
   // and one larger than split_ratio times it is split in two (solver/void_population.hpp).
   double remove_fraction = 0.25;
   double split_ratio = 4.0;
+  // A material cell at a free surface whose area exceeds m / rho by more than fill_above of
+  // m / rho gets a void particle between it and its void neighbour (VoidPopulation::
+  // fill_surfaces); 0: never.
+  double fill_above = 0.5;
   // Whether void particles move into the cracks that open between spalled particles
   // (VoidPopulation::open_cracks); without, a crack stays as stretched cells.
   bool open_cracks = true;

@@ -1,5 +1,6 @@
 #include "tessera/solver/void_population.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tessera {
@@ -196,6 +197,72 @@ long VoidPopulation::open_cracks(const Mesh& mesh, const Coordinates& coordinate
   return added;
 }
 
+// A material cell at a free surface whose area A exceeds its own m / rho by more than
+// fill_above m / rho: a void particle goes on the join from its particle to the void neighbour
+// across its longest face with void, at the distance D where the power bisector with it (void
+// weight 0), (D^2 + w) / (2 D), lies excess / S inside the present face (S its length): the new
+// cell cuts the excess away. D stays at least half the cell's size sqrt(m / rho) from the
+// material particle and as far from the void neighbour (else that neighbour is near enough for
+// its own pull, solver/void_motion.hpp); where no bisector lies that far in, at the half size.
+// One fill per cell and per void neighbour at a rebuild,
+// decided in index order (the same whatever the threads). The new particle copies the void
+// neighbour's state.
+long VoidPopulation::fill_surfaces(const Mesh& mesh, const PointPositions& points,
+                                   const Coordinates& coordinates, double fill_above,
+                                   Particles& particles) {
+  if (!(fill_above > 0.0)) return 0;
+  const auto n = static_cast<long>(mesh.n_cells);
+  fill_toward_.assign(n, -1);
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (long c = 0; c < n; ++c) {
+    if (particles.is_void[c]) continue;
+    const int ci = static_cast<int>(c);
+    const double volume = coordinates.in_plane_area(mesh, ci, particles.volume(ci));
+    if (!(mesh.cell_area[c] > (1.0 + fill_above) * volume)) continue;
+    double longest = 0.0;
+    for (int k = mesh.cell_face_offset[c]; k < mesh.cell_face_offset[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (mesh.is_ghost_face(f)) continue;
+      const int nb = mesh.neighbour_particle(f, ci);
+      if (particles.is_void[nb] && mesh.face_length[f] > longest) {
+        longest = mesh.face_length[f];
+        fill_toward_[c] = f;
+      }
+    }
+  }
+  void_taken_.assign(n, 0);
+  long added = 0;
+  for (long c = 0; c < n; ++c) {
+    const int f = fill_toward_[c];
+    if (f < 0) continue;
+    const int ci = static_cast<int>(c);
+    const int v = mesh.neighbour_particle(f, ci);
+    if (void_taken_[v] || split_toward_vertex_[v] >= 0) continue;
+    const double dx = points.x[v] - points.x[c], dy = points.y[v] - points.y[c];
+    const double distance = std::sqrt(dx * dx + dy * dy);
+    const double volume = coordinates.in_plane_area(mesh, ci, particles.volume(ci));
+    const double weight = particles.power_weight[c];  // the void's is 0
+    const double face_now = (distance * distance + weight) / (2.0 * distance);
+    const double face_wanted = face_now - (mesh.cell_area[c] - volume) / mesh.face_length[f];
+    // Where no bisector lies that far in (the excess is more than this face can cut away),
+    // as far in as the standoff allows.
+    const double standoff = 0.5 * std::sqrt(volume);
+    double along = standoff;
+    if (face_wanted > 0.0 && face_wanted * face_wanted > weight)
+      along = std::max(standoff, face_wanted + std::sqrt(face_wanted * face_wanted - weight));
+    if (!(distance - along >= standoff)) continue;
+    const double t = along / distance;
+    particles.add(points.x[c] + t * dx, points.y[c] + t * dy, particles.u[v], particles.v[v],
+                  particles.mass[v], particles.density[v], particles.internal_energy[v],
+                  particles.material[v], true);
+    particles.pressure.back() = particles.pressure[v];
+    particles.sound_speed.back() = particles.sound_speed[v];
+    void_taken_[v] = 1;
+    ++added;
+  }
+  return added;
+}
+
 bool VoidPopulation::removal_due(const Mesh& mesh, const PointPositions& points,
                                  const Coordinates& coordinates, const VoidControl& control,
                                  const Particles& particles) const {
@@ -246,6 +313,7 @@ VoidPopulationChange VoidPopulation::adjust(const Mesh& mesh, const PointPositio
     ++change.added;
   }
   if (control.open_cracks) change.added += open_cracks(mesh, coordinates, particles);
+  change.added += fill_surfaces(mesh, points, coordinates, control.fill_above, particles);
   change.removed += particles.remove_flagged(remove_);
   return change;
 }

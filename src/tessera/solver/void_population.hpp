@@ -14,6 +14,11 @@
 //  - a void cell larger than split_ratio times its reference area is split in two (the new
 //    particle, a copy of the old, halfway from it toward its cell's farthest vertex), so free
 //    surfaces keep their resolution as void opens behind them.
+//  - a material cell at a free surface larger than (1 + fill_above) m / rho gets a new void
+//    particle on the join to its void neighbour across its longest face with void, placed so
+//    that the face to it cuts the cell's excess away (never nearer than half the cell's size
+//    sqrt(m / rho), nor nearer that neighbour than it): one void particle that serves cells too
+//    large and too small at once cannot pull both right (solver/void_motion.hpp);
 //  - two material cells, one of them failed (spall), that are parting get a void particle
 //    between them once their gap would be better filled by void than shared (open_cracks), so
 //    void moves into an opening crack; a problem without void particles has none to copy.
@@ -54,10 +59,14 @@ class VoidPopulation {
 
  private:
   long open_cracks(const Mesh& mesh, const Coordinates& coordinates, Particles& particles);
+  long fill_surfaces(const Mesh& mesh, const PointPositions& points, const Coordinates& coordinates,
+                     double fill_above, Particles& particles);
 
   std::vector<std::uint8_t> remove_;
   std::vector<int> fastest_opening_;  // per failed cell: the face it separates fastest across
   std::vector<int> split_toward_vertex_;  // per cell: the vertex a split aims at, or -1
+  std::vector<int> fill_toward_;          // per material cell: the void neighbour to fill toward, or -1
+  std::vector<std::uint8_t> void_taken_;  // per cell: a void particle already filled toward
 };
 
 }  // namespace tessera
