@@ -204,9 +204,8 @@ long VoidPopulation::open_cracks(const Mesh& mesh, const Coordinates& coordinate
 // cell cuts the excess away. D stays at least half the cell's size sqrt(m / rho) from the
 // material particle and as far from the void neighbour (else that neighbour is near enough for
 // its own pull, solver/void_motion.hpp); where no bisector lies that far in, at the half size.
-// One fill per cell and per void neighbour at a rebuild,
-// decided in index order (the same whatever the threads). The new particle copies the void
-// neighbour's state.
+// One fill per cell and per void neighbour at a rebuild, decided in index order (the same
+// whatever the threads). The new particle copies the void neighbour's state.
 long VoidPopulation::fill_surfaces(const Mesh& mesh, const PointPositions& points,
                                    const Coordinates& coordinates, double fill_above,
                                    Particles& particles) {

@@ -65,7 +65,7 @@ class VoidPopulation {
   std::vector<std::uint8_t> remove_;
   std::vector<int> fastest_opening_;  // per failed cell: the face it separates fastest across
   std::vector<int> split_toward_vertex_;  // per cell: the vertex a split aims at, or -1
-  std::vector<int> fill_toward_;          // per material cell: the void neighbour to fill toward, or -1
+  std::vector<int> fill_toward_;          // per material cell: its face toward the void to fill, or -1
   std::vector<std::uint8_t> void_taken_;  // per cell: a void particle already filled toward
 };
 
